@@ -9,27 +9,29 @@ and spoken words (:func:`asa.lexical.analyze.segment`) start the synthesis, and 
 (:func:`asa.lexical.analyze.analyze_segmented`) runs while espeak speaks, in another process
 for a long text (:func:`asa.speech.start_synthesis`). The result is the same as analysing
 first and speaking after.
+
+Importing this module costs only what the speech needs to start (the segmentation and the
+espeak backend, no numpy): the modules of the later stages are imported by :func:`speak`
+once the synthesis has started, while a helping process speaks, and by :func:`rerender`.
+A whole `asa speak` thus starts speaking after a third of its imports
+(``tests/asa/test_speak_imports.py`` checks what is loaded when the speech starts).
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import replace
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 import asa
-from asa.inducement import text_inducements
 from asa.lexical.analyze import analyze_segmented, segment
-from asa.lipsync import has_mouth, with_mouth
-from asa.motion import KEEP_OFFSET, induce_rate, quickened, recorded_tracks, render_tracks
-from asa.script import Script
 from asa.settings import Settings, check_fps, load_gesture_model
 from asa.speech import start_synthesis
 from asa.speech.types import Speech, TimedWord
-from huge.face import with_face
 from huge.limits import check_duration
-from huge.sync import synchronize
+
+if TYPE_CHECKING:
+    from asa.script import Script
 
 __all__ = ["check_fps", "rerender", "speak"]
 
@@ -52,7 +54,12 @@ FACE_STREAM = 18
 
 
 def speak(
-    text: str, settings: Settings | None = None, *, given: Iterable[str] = (), **changes
+    text: str,
+    settings: Settings | None = None,
+    *,
+    given: Iterable[str] = (),
+    meanwhile: Callable[[], object] | None = None,
+    **changes,
 ) -> Script:
     """Give ``text`` speech and head gestures.
 
@@ -66,6 +73,10 @@ def speak(
     given : iterable of str
         Lemmas the speaker has already mentioned before this text (``Token.norm`` of its
         content words, :func:`asa.lexical.analyze`): their words are given, not new.
+    meanwhile : callable or None
+        Called with no arguments once the synthesis has started, before its speech is
+        awaited: work of the caller's to overlap with it (``asa speak`` imports the writers
+        of its outputs there). What it raises ends the synthesis and propagates.
     **changes
         Fields of :class:`~asa.settings.Settings` to change (``speak(text, seed=1)``).
 
@@ -103,10 +114,22 @@ def speak(
         load_gesture_model(settings.model)
         raise
     with synthesis:
-        # While espeak speaks: the model, the rest of the analysis.
+        # While espeak speaks: the code of the later stages, the model, the rest of the
+        # analysis.
+        import numpy as np
+
+        from asa.inducement import text_inducements
+        from asa.lipsync import with_mouth
+        from asa.motion import KEEP_OFFSET, induce_rate, quickened, render_tracks
+        from asa.script import Script
+        from huge.face import with_face
+        from huge.sync import synchronize
+
         gesture_model = load_gesture_model(settings.model)
         document = analyze_segmented(segmented, given=given)
         rng = np.random.default_rng(settings.seed)
+        if meanwhile is not None:
+            meanwhile()
         speech = synthesis.speech()
     check_duration(speech.duration, what=f"the {speech.backend} speech")
     inducements = text_inducements(document, speech)
@@ -198,10 +221,14 @@ def rerender(script: Script, *, fps: float, model=None) -> Script:
 
 
 def _rerendered(script: Script, fps: float, model):
+    from asa.motion import recorded_tracks
+
     # As the readers of formats without tracks render: the settings the meta records.
     return recorded_tracks(script.timeline, script.speech, script.meta, fps=fps, model=model)
 
 
 def _with_mouth_of(script: Script, tracks):
+    from asa.lipsync import has_mouth, with_mouth
+
     # A script with lip sync keeps it, rendered anew from its phonemes as speak() does.
     return with_mouth(tracks, script.speech) if has_mouth(script.tracks) else tracks

@@ -26,7 +26,6 @@ from pathlib import Path
 from typing import Any
 
 from asa.errors import ParameterError
-from asa.speech import BACKENDS
 
 __all__ = [
     "BML_DIALECTS",
@@ -45,8 +44,9 @@ DEFAULT_FPS = 25.0
 #: Upper bound of ``expressivity`` (0 is a still head, 1 the model, 2 exaggerated).
 MAX_EXPRESSIVITY = 2.0
 
-#: ``backend`` names: ``auto`` then the backends of :data:`asa.speech.BACKENDS` in its order.
-SPEECH_BACKENDS = ("auto", *BACKENDS)
+#: ``backend`` names: ``auto`` then the backends of :data:`asa.speech.BACKENDS` in its order
+#: (written out, so that checking settings imports no speech backend; a test compares them).
+SPEECH_BACKENDS = ("auto", "espeak", "pyttsx3", "estimate")
 
 #: ``bml_dialect`` names: BML 1.0, or SmartBody/NVBG style.
 BML_DIALECTS = ("bml", "smartbody", "greta")
@@ -175,6 +175,8 @@ def _flag(name: str) -> Callable[[Any], bool]:
 
 
 def _model(value: Any) -> Any:
+    if value is None or isinstance(value, (str, os.PathLike)):
+        return _path("model")(value)  # a file: the model package is not imported for it
     from huge.model import GestureModel
 
     if isinstance(value, GestureModel):

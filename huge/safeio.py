@@ -19,8 +19,6 @@ import os
 import re
 import stat
 
-import numpy as np
-
 from huge.errors import ParameterError
 from huge.limits import MAX_JSON_DEPTH
 
@@ -146,9 +144,8 @@ def check_output_path(path: str | os.PathLike[str]) -> None:
 
 
 _NOT_STRUCTURAL = bytes(b for b in range(256) if b not in b'"[]{}')
-_STEP = np.zeros(256, dtype=np.int8)
-_STEP[[ord("["), ord("{")]] = 1
-_STEP[[ord("]"), ord("}")]] = -1
+# Each byte's step of the depth, as int8: +1 opening, -1 (0xff) closing, 0 anything else.
+_STEP = bytes(1 if b in b"[{" else 0xFF if b in b"]}" else 0 for b in range(256))
 _TOKEN = re.compile(r'"(?:[^"\\]|\\.)*"|[\[\]{}]', re.DOTALL)
 
 
@@ -158,13 +155,15 @@ def _max_depth(data: bytes) -> int:
     # brackets are kept, in file order; a bracket counts when an even number of quotes
     # precede it (it is outside every string), and the depth is the running sum of +1 per
     # opening and -1 per closing bracket.
+    import numpy as np  # here: reading text for `asa speak` needs no numpy
+
     if b"\\" in data:
         data = data.replace(b"\\\\", b"").replace(b'\\"', b"")
     kept = np.frombuffer(data.translate(None, _NOT_STRUCTURAL), dtype=np.uint8)
     if not kept.size:
         return 0
     inside = np.cumsum(kept == ord('"'), dtype=np.int32) % 2 == 1
-    steps = _STEP[kept]
+    steps = np.frombuffer(_STEP, dtype=np.int8)[kept]
     steps[inside] = 0
     return int(np.cumsum(steps, dtype=np.int32).max(initial=0))
 

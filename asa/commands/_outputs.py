@@ -16,14 +16,16 @@ import os
 import sys
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from asa.errors import FormatError, ParameterError
 from asa.formats import FORMATS, format_for_path
-from asa.script import Script
 from asa.settings import Settings
 from huge.atomic import atomic_output
 from huge.safeio import check_output_path
+
+if TYPE_CHECKING:  # asa speak plans its outputs before the script's modules load
+    from asa.script import Script
 
 __all__ = ["Output", "add_format_option", "check_distinct", "plan_output", "write_outputs"]
 

@@ -51,7 +51,7 @@ def run(args) -> int:
         outputs.append(plan_output(args.wav, format="wav", settings=settings))
     check_distinct(outputs)
     text = read_text(args.text, file=args.file)
-    script = speak(text, settings)
+    script = speak(text, settings, meanwhile=lambda: _load_writers(outputs))
     if script.speech.audio is None and any(o.format == "wav" for o in outputs):
         raise ParameterError(
             f"--wav needs audio, but the {script.speech.backend!r} timing has none; "
@@ -59,3 +59,14 @@ def run(args) -> int:
         )
     write_outputs(script, outputs)
     return 0
+
+
+def _load_writers(outputs) -> None:
+    # While espeak speaks (asa.pipeline.speak's meanwhile): the writers' modules (lxml for
+    # BML...) load then rather than after the speech, when every millisecond is waited for.
+    from asa.formats import FORMATS
+
+    for output in outputs:
+        resolve = getattr(FORMATS[output.format].writer, "resolve", None)
+        if resolve is not None:  # a Deferred: the built-in formats' writers
+            resolve()

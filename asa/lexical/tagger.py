@@ -14,8 +14,6 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-import numpy as np
-
 from asa.lexical.resources import tagger_model
 
 __all__ = ["tag_words"]
@@ -70,6 +68,8 @@ def tag_words(words: Sequence[str]) -> list[str]:
     list of str
         One Penn Treebank tag per word.
     """
+    import numpy as np  # not at the top: `asa speak` starts speaking before numpy loads
+
     model = tagger_model()
     tagdict = model.tagdict
     row_of = model.index.get

@@ -24,16 +24,15 @@ own (no word or sentence splitter, no number words, no dictionary).
 
 from __future__ import annotations
 
+import importlib
 import os
 import warnings
 from collections.abc import Callable
 
 from asa.errors import ParameterError, SpeechBackendError
-from asa.speech import espeak, estimate, pyttsx3_backend
+from asa.speech import espeak, estimate
 from asa.speech._common import spoken_document
-from asa.speech.imported import read_timing
 from asa.speech.types import Speech, TimedPhoneme, TimedWord
-from asa.speech.wav import write_wav
 
 __all__ = [
     "BACKENDS",
@@ -51,6 +50,24 @@ __all__ = [
 ]
 
 
+# Imported when first used: `asa speak` starts espeak before numpy (which it needs) loads.
+_LATER = {"write_wav": "asa.speech.wav"}
+
+
+def __getattr__(name: str):
+    if name not in _LATER:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(importlib.import_module(_LATER[name]), name)
+
+
+def read_timing(text, path):
+    """Timing of ``text`` from a file: :func:`asa.speech.imported.read_timing`, whose
+    module (and its text matching) is imported on first use."""
+    from asa.speech.imported import read_timing
+
+    return read_timing(text, path)
+
+
 class SpeechWarning(UserWarning):
     """A backend could not load and ``auto`` fell back to the next one."""
 
@@ -61,10 +78,16 @@ def _estimate(text, *, voice: str | None, rate: float | None, pitch: float | Non
     return estimate.synthesize(text, rate=rate)
 
 
+def _pyttsx3(text, **options) -> Speech:
+    from asa.speech import pyttsx3_backend  # numpy and subprocess: only when asked for
+
+    return pyttsx3_backend.synthesize(text, **options)
+
+
 #: Speech backends by name, in the order ``auto`` tries them.
 BACKENDS: dict[str, Callable[..., Speech]] = {
     "espeak": espeak.synthesize,
-    "pyttsx3": pyttsx3_backend.synthesize,
+    "pyttsx3": _pyttsx3,
     "estimate": _estimate,
 }
 
@@ -255,6 +278,8 @@ def list_voices(backend: str = "espeak") -> list[str]:
     if backend == "espeak":
         return espeak.list_voices()
     if backend == "pyttsx3":
+        from asa.speech import pyttsx3_backend
+
         return pyttsx3_backend.list_voices()
     if backend == "estimate":
         return []

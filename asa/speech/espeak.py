@@ -47,8 +47,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-import numpy as np
-
 from asa.errors import ParameterError, SpeechBackendError
 from asa.lexical import SpokenWord
 from asa.speech._common import chunk_spans, sentence_times, spoken_document, words_in
@@ -537,8 +535,13 @@ class _Engine:
             self._phoneme_counts[key] = count
         return count
 
-    def synth(self, text: str) -> tuple[np.ndarray, list[tuple[int, int, int, str]]]:
-        """Audio samples and (type, 1-based char position, sample, symbol) phoneme events."""
+    def synth(self, text: str) -> tuple[bytearray, list[tuple[int, int, int, str]]]:
+        """Audio samples (16-bit, the machine's byte order) and (type, 1-based char position,
+        sample, symbol) phoneme events.
+
+        The samples stay bytes: the helping copy of :class:`Synthesis` writes them out as they
+        are, and never needs numpy (which the parent imports while the copy speaks).
+        """
         self._samples = bytearray()
         self._events = []
         # Set every time: another user of the library (pyttsx3) may have replaced it.
@@ -560,9 +563,7 @@ class _Engine:
             raise error
         if status != 0:
             raise SpeechBackendError(f"espeak: synthesis failed with status {status}")
-        # Writable (a bytearray's), and no copy where int16 is little-endian already.
-        audio = np.frombuffer(self._samples, dtype="<i2").astype(np.int16, copy=False)
-        events, self._events, self._samples = self._events, [], bytearray()
+        audio, events, self._samples, self._events = self._samples, self._events, bytearray(), []
         return audio, events
 
 
@@ -847,6 +848,10 @@ class Synthesis:
     ``asa batch`` workers): there, and for other voices, the pieces are spoken here in
     order. Whatever the copy fails to deliver (it crashed, it was stopped) is spoken here.
 
+    Until the speech is put together, in :meth:`speech`, samples are bytes: neither process
+    needs numpy to speak, so a caller may fork the copy before numpy is imported and import
+    it (with the rest of its work) while the copy speaks, as ``asa speak`` does.
+
     Holds the library's lock from its start to :meth:`close` (the end of the ``with``
     block), which stops and reaps the copy however the block ends.
     """
@@ -935,13 +940,13 @@ class Synthesis:
                     break
                 claims[0] = i + 1
                 done[i] = piece = self._piece(i)
-                offset += len(piece[0])
+                offset += len(piece[0]) // _SAMPLE_BYTES
                 check_duration(offset / sr, what="the espeak speech")
             for i, piece in helper.results().items():
                 done.setdefault(i, piece)
             self._helper = None
             helper.stop()
-        chunks: list[np.ndarray] = []
+        chunks: list[bytes | bytearray | memoryview] = []
         phonemes: list[TimedPhoneme] = []
         owner: list[int | None] = []  # word index of each phoneme (None for pauses)
         offset = 0  # samples before the current piece
@@ -955,12 +960,15 @@ class Synthesis:
                 phonemes.append(TimedPhoneme(symbol, start, end, word, stress))
             owner.extend(owners)
             chunks.append(audio)
-            offset += len(audio)
+            offset += len(audio) // _SAMPLE_BYTES
             # Stop as soon as the speech passes the duration limit, before its audio grows
             # further (a text can outrun the word-count estimate made before synthesis).
             check_duration(offset / sr, what="the espeak speech")
         self.close()  # the library is free again; what follows is Python
-        audio = np.concatenate(chunks) if chunks else np.zeros(0, dtype=np.int16)
+        import numpy as np  # here, not at the top: see Synthesis
+
+        # One copy of every piece's samples, into a writable (bytearray) buffer.
+        audio = np.frombuffer(bytearray().join(chunks), dtype=np.int16)
         timed = _timed_words(self._words, phonemes, owner, duration=offset / sr)
         phonemes = tuple(phonemes)
         if not any(p.stress for p in phonemes):
@@ -986,7 +994,7 @@ class Synthesis:
         local = self._locals[i]
         audio, events = self._engine.synth(self._text[start:end])
         word_at = _WordAt(self._text, self._words[local.start : local.stop], start, end)
-        n = len(audio)
+        n = len(audio) // _SAMPLE_BYTES
         rows: list[tuple[str, int, int, int | None]] = []
         owner: list[int | None] = []
         for k, (_, position, sample, raw) in enumerate(events):
@@ -1007,7 +1015,9 @@ class Synthesis:
         return audio, rows, owner
 
 
-_Piece = tuple[np.ndarray, list[tuple[str, int, int, int | None]], list[int | None]]
+# A piece's samples are bytes (16-bit, native order) until the speech is put together.
+_Piece = tuple[bytearray | memoryview, list[tuple[str, int, int, int | None]], list[int | None]]
+_SAMPLE_BYTES = 2
 
 
 def _may_fork(engine: _Engine, voice: str, pieces: Sequence[tuple[int, int]]) -> bool:
@@ -1085,13 +1095,14 @@ class _Helper:
             return {}
         try:
             pieces = marshal.loads(b"".join(received))
-            size = os.fstat(self._samples).st_size
-            samples = np.empty(size // 2, dtype=np.int16)
-            _read_all(self._samples, memoryview(samples).cast("B"))
+            samples = bytearray(os.fstat(self._samples).st_size)
+            _read_all(self._samples, memoryview(samples))
         except Exception:
             return {}
+        view = memoryview(samples)
         return {
-            i: (samples[begin:end], rows, owner) for i, (begin, end, rows, owner) in pieces.items()
+            i: (view[begin * _SAMPLE_BYTES : end * _SAMPLE_BYTES], rows, owner)
+            for i, (begin, end, rows, owner) in pieces.items()
         }
 
     def stop(self) -> None:
@@ -1150,9 +1161,10 @@ def _help(
                 break
             claims[1] = j
             audio, rows, owner = synthesis._piece(j)
-            _write_all(samples_fd, memoryview(audio).cast("B"))  # no copy of the samples
-            done[j] = (written, written + len(audio), rows, owner)
-            written += len(audio)
+            _write_all(samples_fd, audio)
+            samples = len(audio) // _SAMPLE_BYTES
+            done[j] = (written, written + samples, rows, owner)
+            written += samples
             if written > most:
                 break  # the speech is too long: the parent finds where, and says so
         with os.fdopen(write, "wb") as stream:

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
-import numpy as np
+if TYPE_CHECKING:  # the audio is an array, but the types need no numpy to be defined
+    import numpy as np
 
 __all__ = ["Speech", "TimedPhoneme", "TimedWord"]
 

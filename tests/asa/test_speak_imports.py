@@ -34,9 +34,27 @@ print(json.dumps(sorted(sys.modules)))
 """
 
 
-def _modules(tmp_path, *args: str, program: str = "asa") -> set[str]:
+# The modules loaded when espeak's helping copy is forked, that is when the speech starts.
+_AT_FORK_PROBE = """
+import json, os, sys
+at_fork = []
+fork = os.fork
+def recording_fork():
+    at_fork.append(sorted(sys.modules))
+    return fork()
+os.fork = recording_fork
+from asa.cli import main
+try:
+    main(sys.argv[1:])
+except SystemExit as exit:
+    assert not exit.code, exit.code
+print(json.dumps(at_fork[0] if at_fork else None))
+"""
+
+
+def _modules(tmp_path, *args: str, program: str = "asa", probe: str = _PROBE) -> set[str]:
     result = subprocess.run(
-        [sys.executable, "-c", _PROBE.format(program=program), *args],
+        [sys.executable, "-c", probe.format(program=program), *args],
         cwd=tmp_path,
         capture_output=True,
         text=True,
@@ -68,6 +86,24 @@ def test_speak_imports_only_what_it_uses(tmp_path):
     assert _third_party(modules) == SPEAK_PACKAGES
     assert not modules & HEAVY_STDLIB
     assert not modules & NOT_FOR_SPEAK
+
+
+@pytest.mark.slow
+def test_speak_starts_speaking_before_numpy_and_the_later_stages_load(tmp_path):
+    # A long text is spoken by two processes from the moment the copy is forked: every
+    # import before that delays the whole speech, every one after it overlaps with it.
+    text = " ".join(f"Sentence number {k} is here, and it is spoken." for k in range(30))
+    modules = _modules(
+        tmp_path, "speak", text, "-o", "x.bml", "--wav", "x.wav", probe=_AT_FORK_PROBE
+    )
+    assert modules, "the speech was not shared with a forked copy"
+    assert (tmp_path / "x.bml").is_file() and (tmp_path / "x.wav").is_file()
+    top = {name.split(".")[0] for name in modules}
+    assert _third_party(top) == {"asa", "huge", "espeakng_loader", "punkt"}
+    later = {"asa.motion", "asa.script", "asa.inducement", "asa.lipsync", "huge.model"}
+    later |= {"huge.sync", "huge.face", "huge.animate", "asa.formats.bml", "asa.speech.wav"}
+    assert not modules & later
+    assert {"asa.lexical.analyze", "asa.speech.espeak", "asa.pipeline"} <= modules
 
 
 @pytest.mark.slow
