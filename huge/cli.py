@@ -92,6 +92,19 @@ class _CommandParser(_Parser):
         return super().format_help()
 
 
+#: The variables a user sets to choose how many threads numpy's BLAS (OpenBLAS) runs.
+BLAS_THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS", "OMP_NUM_THREADS")
+
+
+def _single_threaded_blas() -> None:
+    # Before any command imports numpy. The matrices here are small, and OpenBLAS starts
+    # one thread per core when numpy loads, which then spin ~0.1 s of a core each: on a
+    # 2-core machine, the core on which espeak's helping copy speaks (`asa speak`). Workers
+    # (asa batch, asa serve) inherit the setting, and would otherwise run a pool each.
+    if not any(os.environ.get(name) for name in BLAS_THREAD_VARIABLES):
+        os.environ["OPENBLAS_NUM_THREADS"] = "1"
+
+
 def _show_warning(prog: str, message, category, filename, lineno, file=None, line=None) -> None:
     # A warning reaches the user as one line, like an error, not as a source location.
     print(f"{prog}: warning: {_one_line(message)}", file=sys.stderr)
@@ -120,6 +133,8 @@ def run_commands(
         then the process ends after this returns, and the objects left are frozen
         (:func:`gc.freeze`) so that the interpreter's exit skips the collector's passes
         over them (25 ms of an `asa speak`; everything the command wrote is closed by then).
+        The program also runs numpy's BLAS in one thread (``OPENBLAS_NUM_THREADS=1``)
+        unless the environment names a thread count (:data:`BLAS_THREAD_VARIABLES`).
     user_errors : tuple of exception types
         Errors caused by bad input: printed as one line on stderr, exit status 2.
 
@@ -128,6 +143,8 @@ def run_commands(
     int
         The exit status.
     """
+    if argv is None:
+        _single_threaded_blas()
     parser = _Parser(prog=prog, description=description)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_CommandParser)
     sub.required = True

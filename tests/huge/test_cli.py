@@ -1,6 +1,7 @@
 """The command-line runner shared by `huge` and `asa`."""
 
 import importlib
+import os
 import subprocess
 import sys
 import textwrap
@@ -112,3 +113,47 @@ def test_only_the_chosen_command_gets_its_arguments(package, capsys):
     assert "a command whose options cannot be built" in out and "warn, then maybe fail" in out
     with pytest.raises(RuntimeError, match="broken was called"):
         _run(package, ["broken"])
+
+
+_BLAS_PROBE = """
+import os, sys
+from huge.cli import main
+sys.argv = ["huge", "where"]
+main()
+import numpy  # after the program's start, as a command imports it
+print("BLAS threads:", os.environ.get("OPENBLAS_NUM_THREADS"))
+"""
+
+
+@pytest.mark.parametrize(
+    ("environment", "expected"),
+    [({}, "1"), ({"OPENBLAS_NUM_THREADS": "3"}, "3"), ({"OMP_NUM_THREADS": "2"}, None)],
+)
+def test_the_program_runs_blas_in_one_thread_unless_told(environment, expected):
+    # OpenBLAS's pool spins a core for ~0.1 s after numpy loads: the core espeak's helper
+    # speaks on. A thread count the user chose is kept.
+    from huge.cli import BLAS_THREAD_VARIABLES
+
+    env = {k: v for k, v in os.environ.items() if k not in BLAS_THREAD_VARIABLES}
+    result = subprocess.run(
+        [sys.executable, "-c", _BLAS_PROBE],
+        env={**env, **environment},
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.splitlines()[-1] == f"BLAS threads: {expected}"
+
+
+def test_a_call_with_arguments_leaves_the_environment_alone(package, monkeypatch):
+    # Only the program (argv None) sets the thread count: a caller's process is its own.
+    from huge.cli import BLAS_THREAD_VARIABLES
+
+    for name in BLAS_THREAD_VARIABLES:
+        monkeypatch.delenv(name, raising=False)
+    run_commands(
+        prog="t", description="d", package=package, argv=["shout"], user_errors=(ParameterError,)
+    )
+    assert "OPENBLAS_NUM_THREADS" not in os.environ
