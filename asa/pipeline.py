@@ -59,6 +59,7 @@ def speak(
     *,
     given: Iterable[str] = (),
     meanwhile: Callable[[], object] | None = None,
+    frames: bool = True,
     **changes,
 ) -> Script:
     """Give ``text`` speech and head gestures.
@@ -77,6 +78,10 @@ def speak(
         Called with no arguments once the synthesis has started, before its speech is
         awaited: work of the caller's to overlap with it (``asa speak`` imports the writers
         of its outputs there). What it raises ends the synthesis and propagates.
+    frames : bool
+        False leaves the tracks unrendered, for writers that write no frames (those whose
+        :attr:`asa.formats.Format.frames` is False): the script's tracks then have no
+        frames, only the head channels and, where lip sync is on, the mouth's.
     **changes
         Fields of :class:`~asa.settings.Settings` to change (``speak(text, seed=1)``).
 
@@ -154,14 +159,32 @@ def speak(
             expressivity=settings.expressivity,
             rules=gesture_model.face_rules,
         )
-    tracks = render_tracks(timeline, speech, **_motion(settings, gesture_model))
-    if settings.mouth:
-        tracks = with_mouth(tracks, speech)  # lip sync
+    if not frames:
+        tracks = _frameless(settings, speech)
+    else:
+        tracks = render_tracks(timeline, speech, **_motion(settings, gesture_model))
+        if settings.mouth:
+            tracks = with_mouth(tracks, speech)  # lip sync
     meta = {
         "generator": f"asa {asa.__version__}",
         **settings.meta(backend=speech.backend, model_name=gesture_model.name),
     }
     return Script(speech=_shown(speech, document), timeline=timeline, tracks=tracks, meta=meta)
+
+
+def _frameless(settings: Settings, speech: Speech):
+    """The tracks of ``speak(frames=False)``: no frames, but the channels that tell a
+    writer whether the script has lip sync (those :func:`asa.lipsync.with_mouth` adds)."""
+    import numpy as np
+
+    from asa.lipsync import MOUTH_CHANNELS, VISEME_CHANNELS
+    from huge.gestures import CHANNELS
+    from huge.tracks import Tracks
+
+    names = list(CHANNELS)
+    if settings.mouth and speech.phonemes:
+        names += [*MOUTH_CHANNELS, *VISEME_CHANNELS]
+    return Tracks(fps=settings.track_fps, channels={name: np.zeros(0) for name in names})
 
 
 def _motion(settings: Settings, gesture_model) -> dict:

@@ -32,6 +32,7 @@ def run(args) -> int:
     from asa.commands._options import settings_from_arguments
     from asa.commands._outputs import check_distinct, plan_output, write_outputs
     from asa.errors import ParameterError
+    from asa.formats import FORMATS
     from asa.pipeline import speak
     from asa.textinput import read_text
 
@@ -51,7 +52,9 @@ def run(args) -> int:
         outputs.append(plan_output(args.wav, format="wav", settings=settings))
     check_distinct(outputs)
     text = read_text(args.text, file=args.file)
-    script = speak(text, settings, meanwhile=lambda: _load_writers(outputs))
+    # Tracks are rendered only for a format that writes their frames.
+    frames = any(FORMATS[output.format].frames for output in outputs)
+    script = speak(text, settings, meanwhile=lambda: _load_writers(outputs), frames=frames)
     if script.speech.audio is None and any(o.format == "wav" for o in outputs):
         raise ParameterError(
             f"--wav needs audio, but the {script.speech.backend!r} timing has none; "

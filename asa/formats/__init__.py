@@ -83,6 +83,12 @@ class Format:
         True for binary content (WAV, GLB); False for text.
     options : tuple of str
         Names of the writer's options, so that a command can hand each writer only its own.
+    frames : bool
+        Whether the writer writes the frames of the script's tracks. False (HUGE XML, BML,
+        SSML, WAV, Rhubarb): its bytes depend on the tracks only through whether they carry
+        lip sync (:func:`asa.lipsync.has_mouth`), so `asa speak` renders none when no
+        output has frames (``asa.pipeline.speak(frames=False)``;
+        ``tests/asa/formats/test_registry.py`` checks the bytes are the same).
     """
 
     name: str
@@ -92,6 +98,7 @@ class Format:
     reader: Reader | None = None
     binary: bool = False
     options: tuple[str, ...] = ()
+    frames: bool = True
 
 
 class Deferred:
@@ -287,6 +294,7 @@ def _builtin(
     reader: str | None = None,
     binary: bool = False,
     options: tuple[str, ...] = (),
+    frames: bool = True,
 ) -> Format:
     where = f"asa.formats.{module}"
     return Format(
@@ -297,6 +305,7 @@ def _builtin(
         reader=None if reader is None else Deferred(where, reader),
         binary=binary,
         options=options,
+        frames=frames,
     )
 
 
@@ -308,6 +317,7 @@ for _format in (
         (".huge.xml", ".xml"),
         "HUGE gesture XML (the corpus format): gestures and timed words",
         reader="read",
+        frames=False,
     ),
     _builtin(
         "bml",
@@ -316,6 +326,7 @@ for _format in (
         "BML 1.0 speech with head behaviours (dialect bml, smartbody or greta)",
         reader="read",
         options=("dialect", "character", "ref"),
+        frames=False,
     ),
     _builtin(
         "jsonscript",
@@ -375,14 +386,18 @@ for _format in (
         (".ssml",),
         "SSML 1.1 text with a <mark> before every word (for engines with speech marks)",
         options=("lang",),
+        frames=False,
     ),
-    _builtin("wav", "wav", (".wav",), "WAV audio of the speech, 16-bit mono", binary=True),
+    _builtin(
+        "wav", "wav", (".wav",), "WAV audio of the speech, 16-bit mono", binary=True, frames=False
+    ),
     _builtin(
         "rhubarb",
         "rhubarb",
         (".rhubarb.json",),
         "Rhubarb Lip Sync JSON: mouth cues A-H and X from the spoken phonemes",
         options=("ref",),
+        frames=False,
     ),
 ):
     register_format(_format)
