@@ -130,18 +130,19 @@ def run_commands(
         The package whose modules are the subcommands.
     argv : sequence of str or None
         Arguments without the program name; None reads ``sys.argv``, as the program does:
-        then the process ends after this returns, and the objects left are frozen
-        (:func:`gc.freeze`) so that the interpreter's exit skips the collector's passes
-        over them (25 ms of an `asa speak`; everything the command wrote is closed by then).
-        The program also runs numpy's BLAS in one thread (``OPENBLAS_NUM_THREADS=1``)
-        unless the environment names a thread count (:data:`BLAS_THREAD_VARIABLES`).
+        then the process ends here once the command has run, with its exit status, as the
+        interpreter's exit would end it but without tearing down every module and object
+        (:func:`_end_process`: 7 ms of an `asa speak`). The program also runs numpy's BLAS
+        in one thread (``OPENBLAS_NUM_THREADS=1``) unless the environment names a thread
+        count (:data:`BLAS_THREAD_VARIABLES`).
     user_errors : tuple of exception types
         Errors caused by bad input: printed as one line on stderr, exit status 2.
 
     Returns
     -------
     int
-        The exit status.
+        The exit status (with ``argv`` None, only if the standard streams could not be
+        flushed: the interpreter's exit then reports it as usual).
     """
     if argv is None:
         _single_threaded_blas()
@@ -151,6 +152,19 @@ def run_commands(
     for name, module in _discover(package).items():
         sub.add_parser(name, help=module.HELP, description=module.HELP, module=module)
     args = parser.parse_args(argv)
+    try:
+        status = _run(args, prog=prog, user_errors=user_errors)
+    finally:
+        if argv is None:
+            # Should the exit below not happen, the interpreter's exit skips the
+            # collector's passes over what is left (everything written is closed by now).
+            gc.freeze()
+    if argv is None:
+        _end_process(status)
+    return status
+
+
+def _run(args, *, prog: str, user_errors: tuple[type[BaseException], ...]) -> int:
     try:
         with warnings.catch_warnings():
             warnings.showwarning = functools.partial(_show_warning, prog)
@@ -174,9 +188,33 @@ def run_commands(
     except KeyboardInterrupt:
         print(f"{prog}: interrupted", file=sys.stderr)
         return 130
-    finally:
-        if argv is None:
-            gc.freeze()
+
+
+def _end_process(status: int) -> None:
+    """End the program with ``status``: the interpreter's exit, less its teardown.
+
+    What that exit does for a program is done here, in its order: the other (non-daemon)
+    threads are waited for, the exit handlers run (:mod:`atexit`: a private espeak data
+    folder's removal, multiprocessing's clean-up...) and the standard streams are flushed;
+    then the process ends (:func:`os._exit`). Skipped is the destruction of every module
+    and object one by one, which frees nothing the system would not free at once. Returns,
+    without ending anything, when a stream cannot be flushed (a closed pipe), so that the
+    interpreter's own exit reports it.
+    """
+    import atexit
+    import threading
+
+    current = threading.current_thread()
+    for thread in threading.enumerate():
+        if thread is not current and not thread.daemon:
+            thread.join()
+    atexit._run_exitfuncs()  # and forgets them: a return here does not run them twice
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except (OSError, ValueError):
+        return
+    os._exit(status)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

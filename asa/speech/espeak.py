@@ -29,7 +29,6 @@ from __future__ import annotations
 import atexit
 import bisect
 import ctypes
-import ctypes.util
 import functools
 import hashlib
 import marshal
@@ -286,12 +285,18 @@ def _link_entries(source: str, folder: str, *, but: str = "", files_only: bool =
                 os.symlink(entry.path, os.path.join(folder, entry.name))
 
 
+def _find_system_library() -> str | None:
+    import ctypes.util  # it imports subprocess: only for a library other than the bundled one
+
+    return ctypes.util.find_library("espeak-ng")
+
+
 def _locate() -> tuple[str, str | None, str]:
     """(library file, data folder or None for the library's own, description)."""
     wanted = os.environ.get("ASA_ESPEAK_LIBRARY", "").strip()
     if wanted and wanted != "bundled":
         if wanted == "system":
-            found = ctypes.util.find_library("espeak-ng")
+            found = _find_system_library()
             if found is None:
                 raise SpeechBackendError(
                     "espeak: ASA_ESPEAK_LIBRARY=system but no system libespeak-ng was found: "
@@ -307,7 +312,7 @@ def _locate() -> tuple[str, str | None, str]:
     try:
         import espeakng_loader
     except ImportError:
-        found = ctypes.util.find_library("espeak-ng")
+        found = _find_system_library()
         if found is None:
             raise SpeechBackendError(
                 "espeak: cannot load libespeak-ng: pip install espeakng-loader "

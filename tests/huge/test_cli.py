@@ -116,12 +116,11 @@ def test_only_the_chosen_command_gets_its_arguments(package, capsys):
 
 
 _BLAS_PROBE = """
-import os, sys
+import atexit, os, sys
 from huge.cli import main
+atexit.register(lambda: print("BLAS threads:", os.environ.get("OPENBLAS_NUM_THREADS")))
 sys.argv = ["huge", "where"]
 main()
-import numpy  # after the program's start, as a command imports it
-print("BLAS threads:", os.environ.get("OPENBLAS_NUM_THREADS"))
 """
 
 
@@ -157,3 +156,33 @@ def test_a_call_with_arguments_leaves_the_environment_alone(package, monkeypatch
         prog="t", description="d", package=package, argv=["shout"], user_errors=(ParameterError,)
     )
     assert "OPENBLAS_NUM_THREADS" not in os.environ
+
+
+_EXIT_PROBE = """
+import atexit, sys, threading, time
+from huge.cli import main
+atexit.register(print, "exit handler ran", flush=True)
+later = threading.Thread(target=lambda: (time.sleep(0.2), print("thread ended", flush=True)))
+later.start()
+sys.stdout.write("x" * 100_000)  # buffered: the program's end must flush it
+sys.argv = ["huge", *sys.argv[1:]]
+main()
+print("main returned")  # never: the program ends in main
+"""
+
+
+@pytest.mark.parametrize(("args", "status"), [(["where"], 0), (["info", "no-such.json"], 2)])
+def test_the_program_ends_in_main_as_the_interpreter_would(args, status):
+    result = subprocess.run(
+        [sys.executable, "-c", _EXIT_PROBE, *args],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+    assert result.returncode == status, result.stderr
+    assert result.stdout.startswith("x" * 100_000)
+    assert "main returned" not in result.stdout
+    # Threads are waited for, then the exit handlers run, as at the interpreter's exit.
+    assert result.stdout.index("thread ended") < result.stdout.index("exit handler ran")
+    assert (status == 2) == result.stderr.startswith("huge: error:")
