@@ -32,10 +32,13 @@ def measure(tmp_path: Path) -> tuple[int, int, int]:
         (source / f"d{folder:02d}").mkdir(parents=True)
         for index in range(PER_FOLDER):
             (source / f"d{folder:02d}" / f"t{index:02d}.txt").write_bytes(TEXT)
-    # Loaded once whatever the number of inputs (the model, the format modules): not memory
-    # of the inputs.
+    # Loaded once whatever the number of inputs (the model, the format modules, the progress
+    # bar's tqdm and numpy.random for the files' seeds): not memory of the inputs. (asa's
+    # settings no longer import the speech backends, which imported some of these before.)
     registry.check_model(None)
     registry.script_extensions()
+    import numpy.random  # noqa: F401
+    import tqdm  # noqa: F401
     tracemalloc.start()
     try:
         summary = run_batch(
