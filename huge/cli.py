@@ -146,12 +146,18 @@ def run_commands(
     """
     if argv is None:
         _single_threaded_blas()
+        # The commands' modules and their options are imported next, and nearly nothing
+        # of that is garbage: no collector passes over it (2-3 ms). On again for the command.
+        collecting = gc.isenabled()
+        gc.disable()
     parser = _Parser(prog=prog, description=description)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_CommandParser)
     sub.required = True
     for name, module in _discover(package).items():
         sub.add_parser(name, help=module.HELP, description=module.HELP, module=module)
     args = parser.parse_args(argv)
+    if argv is None and collecting:
+        gc.enable()
     try:
         status = _run(args, prog=prog, user_errors=user_errors)
     finally:

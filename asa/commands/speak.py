@@ -27,6 +27,22 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
+    # One text's speak allocates millions of objects and frees all but about a thousand by
+    # reference counting; the cyclic collector's hundred passes over them cost 15-25 ms of
+    # the command (a third of that before the speech starts). It is off while the command
+    # runs, and as it was after.
+    import gc
+
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        return _speak(args)
+    finally:
+        if collecting:
+            gc.enable()
+
+
+def _speak(args) -> int:
     from pathlib import Path
 
     from asa.commands._options import settings_from_arguments

@@ -304,3 +304,28 @@ def test_every_format_with_a_face_is_byte_identical_for_the_same_seed(tmp_path):
         first = (tmp_path / "a" / name).read_bytes()
         assert first == (tmp_path / "b" / name).read_bytes(), name
     assert b"blink" in (tmp_path / "a" / "take.huge.xml").read_bytes()
+
+
+def test_speak_runs_without_the_cyclic_collector_and_leaves_it_as_it_was(tmp_path, monkeypatch):
+    import gc
+
+    import asa.pipeline
+
+    seen = []
+    real = asa.pipeline.speak
+    monkeypatch.setattr(
+        asa.pipeline, "speak", lambda *a, **k: seen.append(gc.isenabled()) or real(*a, **k)
+    )
+    assert gc.isenabled()
+    assert main(["speak", "Hello.", "--backend", "estimate", "-o", str(tmp_path / "a.json")]) == 0
+    assert gc.isenabled() and seen == [False]
+    gc.disable()
+    try:
+        assert (
+            main(["speak", "Hello.", "--backend", "estimate", "-o", str(tmp_path / "b.json")]) == 0
+        )
+        assert not gc.isenabled()
+    finally:
+        gc.enable()
+    assert main(["speak", "", "-o", str(tmp_path / "c.json")]) == 2  # an error: on again too
+    assert gc.isenabled()

@@ -39,6 +39,7 @@ def measure(tmp_path: Path) -> tuple[int, int, int]:
     registry.script_extensions()
     import numpy.random  # noqa: F401
     import tqdm  # noqa: F401
+
     tracemalloc.start()
     try:
         summary = run_batch(
