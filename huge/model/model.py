@@ -81,10 +81,21 @@ class GestureModel:
     """
 
     def __init__(self, document: dict, *, source: str = "model") -> None:
+        self._adopt(copy.deepcopy(document), source)
+
+    def _adopt(self, document: dict, source: str) -> None:
+        # ``document`` becomes the model's own: nobody else may hold it.
         self._source = source
-        self._document = copy.deepcopy(document)
+        self._document = document
         self._validate()
         self._build()
+
+    @classmethod
+    def _of_own(cls, document: dict, *, source: str) -> GestureModel:
+        """The model of a document no one else holds (just parsed): no defensive copy."""
+        model = cls.__new__(cls)
+        model._adopt(document, source)
+        return model
 
     # ----------------------------------------------------------------- construction
 
@@ -920,4 +931,4 @@ def load_model(path: str | Path) -> GestureModel:
         raise ModelError(
             f"{path}: no such model file; train one with `huge train CORPUS -o {path}`"
         )
-    return GestureModel(read_json(path), source=str(path))
+    return GestureModel._of_own(read_json(path), source=str(path))
