@@ -291,6 +291,25 @@ def _find_system_library() -> str | None:
     return ctypes.util.find_library("espeak-ng")
 
 
+def _bundled_on_linux() -> tuple[str, str] | None:
+    """The library and data of the ``espeakng-loader`` wheel on Linux, found without
+    importing it (its import loads :mod:`platform`, before the speech of `asa speak` can
+    start); None elsewhere or where its folder is not laid out as its ``get_library_path``
+    and ``get_data_path`` say (``libespeak-ng.so`` and ``espeak-ng-data`` beside it)."""
+    import importlib.util
+
+    if not sys.platform.startswith("linux"):
+        return None
+    spec = importlib.util.find_spec("espeakng_loader")
+    if spec is None or not spec.submodule_search_locations:
+        return None
+    folder = Path(next(iter(spec.submodule_search_locations)))
+    library, data = folder / "libespeak-ng.so", folder / "espeak-ng-data"
+    if not (library.is_file() and data.is_dir()):
+        return None
+    return str(library), str(data)
+
+
 def _locate() -> tuple[str, str | None, str]:
     """(library file, data folder or None for the library's own, description)."""
     wanted = os.environ.get("ASA_ESPEAK_LIBRARY", "").strip()
@@ -309,6 +328,9 @@ def _locate() -> tuple[str, str | None, str]:
                 "libespeak-ng, 'system' or 'bundled'"
             )
         return wanted, None, f"library {wanted}"
+    bundled = _bundled_on_linux()
+    if bundled is not None:
+        return *bundled, f"bundled library {bundled[0]}"
     try:
         import espeakng_loader
     except ImportError:

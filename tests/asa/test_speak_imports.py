@@ -14,8 +14,9 @@ import sys
 
 import pytest
 
-#: Third-party (and our own) top-level packages a speak to BML, JSON and WAV may import.
-SPEAK_PACKAGES = {"asa", "huge", "numpy", "lxml", "espeakng_loader", "punkt"}
+#: Third-party (and our own) top-level packages a speak to BML, JSON and WAV may import
+#: (espeakng-loader's library and data are found without importing it, on Linux).
+SPEAK_PACKAGES = {"asa", "huge", "numpy", "lxml", "punkt"}
 #: Heavy standard-library packages the speak path must not load.
 HEAVY_STDLIB = {"unittest", "pydoc", "asyncio", "multiprocessing", "sqlite3", "email", "http"}
 #: Libraries that only other commands (train, evaluate, batch, plot, serve, tests) use.
@@ -99,7 +100,7 @@ def test_speak_starts_speaking_before_numpy_and_the_later_stages_load(tmp_path):
     assert modules, "the speech was not shared with a forked copy"
     assert (tmp_path / "x.bml").is_file() and (tmp_path / "x.wav").is_file()
     top = {name.split(".")[0] for name in modules}
-    assert _third_party(top) == {"asa", "huge", "espeakng_loader", "punkt"}
+    assert _third_party(top) == {"asa", "huge", "punkt"}
     later = {"asa.motion", "asa.script", "asa.inducement", "asa.lipsync", "huge.model"}
     later |= {"huge.sync", "huge.face", "huge.animate", "asa.formats.bml", "asa.speech.wav"}
     assert not modules & later

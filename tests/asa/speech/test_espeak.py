@@ -305,3 +305,11 @@ def test_words_espeak_says_together_each_get_their_own_time():
             by_word.setdefault(speech.words[phoneme.word].text, []).append(phoneme.symbol)
     assert by_word["been"][0] == "b" and by_word["has"][-1] == "z"
     assert by_word["and"][-1] == "d"
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the layout looked for is Linux's")
+def test_the_bundled_library_is_found_where_espeakng_loader_says_without_importing_it():
+    import espeakng_loader
+
+    found = espeak._bundled_on_linux()
+    assert found == (espeakng_loader.get_library_path(), espeakng_loader.get_data_path())
