@@ -13,7 +13,7 @@ first and speaking after.
 Importing this module costs only what the speech needs to start (the segmentation and the
 espeak backend, no numpy): the modules of the later stages are imported by :func:`speak`
 once the synthesis has started, while a helping process speaks, and by :func:`rerender`.
-A whole `asa speak` thus starts speaking after a third of its imports
+A whole `asa speak` thus starts speaking before numpy and more than half of its import time
 (``tests/asa/test_speak_imports.py`` checks what is loaded when the speech starts).
 """
 
