@@ -30,7 +30,6 @@ import atexit
 import bisect
 import ctypes
 import functools
-import hashlib
 import marshal
 import mmap
 import os
@@ -42,6 +41,7 @@ import sys
 import tempfile
 import threading
 import warnings
+import zlib
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -203,7 +203,7 @@ def _overlay_data(data: str) -> tuple[str, bool]:
 
 
 #: Bumped when what an overlay holds changes, so that older overlays are not reused.
-_OVERLAY_FORMAT = 1
+_OVERLAY_FORMAT = 2
 _OVERLAY_DONE = ".asa-overlay-complete"
 
 
@@ -224,7 +224,7 @@ def _build_overlay(data: str, root: str) -> None:
     )
 
 
-def _overlay_key(data: str) -> str:
+def _overlay_description(data: str) -> bytes:
     # What the overlay's links depend on: the data folder and the names it holds (the links
     # follow the files, so new contents need no new overlay; new or removed names do).
     parts = [str(_OVERLAY_FORMAT), os.path.realpath(data), _STEADY, _STEADY_LINES]
@@ -232,7 +232,19 @@ def _overlay_key(data: str) -> str:
         with os.scandir(folder) as entries:
             parts.extend(sorted(entry.name for entry in entries))
         parts.append("/")
-    return hashlib.sha256("\0".join(parts).encode("utf-8", "surrogateescape")).hexdigest()[:16]
+    return "\0".join(parts).encode("utf-8", "surrogateescape")
+
+
+def _key_of(description: bytes) -> str:
+    # A short name, not a proof: the overlay keeps its whole description, and one whose
+    # description differs is not used (_shared_overlay). CRC-32 rather than a hash of
+    # hashlib, whose OpenSSL would load before the speech of every `asa speak` starts.
+    return f"{zlib.crc32(description):08x}{len(description):x}"
+
+
+def _overlay_key(data: str) -> str:
+    """The part of the name of ``data``'s kept overlay that depends on ``data``."""
+    return _key_of(_overlay_description(data))
 
 
 def _is_own_folder(path: str) -> bool:
@@ -256,7 +268,8 @@ def _shared_overlay(data: str) -> str | None:
     if not hasattr(os, "getuid"):
         return None
     try:
-        key = _overlay_key(data)
+        description = _overlay_description(data)
+        key = _key_of(description)
         folder = os.path.join(tempfile.gettempdir(), f"asa-espeak-{os.getuid()}-{key}")
         root = os.path.join(folder, "espeak-ng-data")
         if len(root) > _MAX_DATA_PATH:
@@ -266,11 +279,12 @@ def _shared_overlay(data: str) -> str | None:
             building = tempfile.mkdtemp(prefix=f"asa-espeak-{os.getuid()}-{key}.", dir=None)
             try:
                 _build_overlay(data, os.path.join(building, "espeak-ng-data"))
-                Path(building, _OVERLAY_DONE).touch()
+                Path(building, _OVERLAY_DONE).write_bytes(description)
                 os.rename(building, folder)
             except OSError:
                 shutil.rmtree(building, ignore_errors=True)  # another process was first
-        if _is_own_folder(folder) and os.path.isfile(os.path.join(folder, _OVERLAY_DONE)):
+        # Complete, and of this description (not another one with the same short name).
+        if _is_own_folder(folder) and Path(folder, _OVERLAY_DONE).read_bytes() == description:
             return root
     except OSError:
         pass

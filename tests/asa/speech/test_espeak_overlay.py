@@ -81,3 +81,17 @@ def test_an_unfinished_overlay_is_not_used(data, temporary):
     (unfinished / "espeak-ng-data").mkdir(parents=True)
     os.chmod(unfinished, 0o700)
     assert espeak._shared_overlay(str(data)) is None
+
+
+def test_an_overlay_of_another_data_folder_with_the_same_name_is_not_used(data, temporary):
+    # The name is a CRC-32 of what the overlay depends on: the overlay keeps all of it, and
+    # one made for something else whose name happens to be the same is not used.
+    shared = espeak._shared_overlay(str(data))
+    marker = os.path.join(os.path.dirname(shared), espeak._OVERLAY_DONE)
+    with open(marker, "rb") as stream:
+        assert stream.read() == espeak._overlay_description(str(data))
+    with open(marker, "wb") as stream:
+        stream.write(b"another data folder")
+    assert espeak._shared_overlay(str(data)) is None
+    private, steady = espeak._overlay_data(str(data))  # a private one instead
+    assert steady and os.path.dirname(private) != os.path.dirname(shared)
