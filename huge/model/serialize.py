@@ -108,6 +108,10 @@ class Checker:
 
     def check(self, value: Any, where: str, kind: type | tuple[type, ...]) -> Any:
         """``value`` checked to be of ``kind`` (bool is never a number here)."""
+        if type(value) is kind:  # the common case, of a model's thousands of fields
+            if kind is float and not math.isfinite(value):
+                raise self.fail(where, f"must be finite, got {value!r}")
+            return value
         kinds = kind if isinstance(kind, tuple) else (kind,)
         numeric = any(k in (int, float) for k in kinds)
         if isinstance(value, bool) and bool not in kinds:
