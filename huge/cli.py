@@ -199,21 +199,20 @@ def _run(args, *, prog: str, user_errors: tuple[type[BaseException], ...]) -> in
 def _end_process(status: int) -> None:
     """End the program with ``status``: the interpreter's exit, less its teardown.
 
-    What that exit does for a program is done here, in its order: the other (non-daemon)
-    threads are waited for, the exit handlers run (:mod:`atexit`: a private espeak data
-    folder's removal, multiprocessing's clean-up...) and the standard streams are flushed;
-    then the process ends (:func:`os._exit`). Skipped is the destruction of every module
-    and object one by one, which frees nothing the system would not free at once. Returns,
-    without ending anything, when a stream cannot be flushed (a closed pipe), so that the
-    interpreter's own exit reports it.
+    What that exit does for a program is done here, in its order, by the functions the
+    interpreter's exit calls: the threads' shutdown (``threading._shutdown``: the handlers
+    registered for it, such as a thread pool's, then a wait for the non-daemon threads), the
+    exit handlers (:mod:`atexit`: a private espeak data folder's removal, multiprocessing's
+    clean-up...) and the flushing of the standard streams; then the process ends
+    (:func:`os._exit`). Skipped is the destruction of every module and object one by one,
+    which frees nothing the system would not free at once. Returns, without ending anything,
+    when a stream cannot be flushed (a closed pipe), so that the interpreter's own exit
+    reports it (both functions above do nothing when called again).
     """
     import atexit
     import threading
 
-    current = threading.current_thread()
-    for thread in threading.enumerate():
-        if thread is not current and not thread.daemon:
-            thread.join()
+    threading._shutdown()
     atexit._run_exitfuncs()  # and forgets them: a return here does not run them twice
     try:
         sys.stdout.flush()

@@ -159,11 +159,13 @@ def test_a_call_with_arguments_leaves_the_environment_alone(package, monkeypatch
 
 
 _EXIT_PROBE = """
-import atexit, sys, threading, time
+import atexit, concurrent.futures, sys, threading, time
 from huge.cli import main
 atexit.register(print, "exit handler ran", flush=True)
 later = threading.Thread(target=lambda: (time.sleep(0.2), print("thread ended", flush=True)))
 later.start()
+pool = concurrent.futures.ThreadPoolExecutor(2)  # left running: its workers wait for work
+pool.submit(print, "pool job ran", flush=True).result()
 sys.stdout.write("x" * 100_000)  # buffered: the program's end must flush it
 sys.argv = ["huge", *sys.argv[1:]]
 main()
@@ -177,11 +179,11 @@ def test_the_program_ends_in_main_as_the_interpreter_would(args, status):
         [sys.executable, "-c", _EXIT_PROBE, *args],
         capture_output=True,
         text=True,
-        timeout=120,
+        timeout=60,  # a pool left running must not keep the program from ending
         check=False,
     )
     assert result.returncode == status, result.stderr
-    assert result.stdout.startswith("x" * 100_000)
+    assert result.stdout.startswith("pool job ran\n" + "x" * 100_000)
     assert "main returned" not in result.stdout
     # Threads are waited for, then the exit handlers run, as at the interpreter's exit.
     assert result.stdout.index("thread ended") < result.stdout.index("exit handler ran")
