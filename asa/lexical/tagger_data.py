@@ -43,7 +43,7 @@ from pathlib import Path
 import numpy as np
 
 from asa.errors import AsaError
-from asa.lexical._compile import compile_command
+from asa.lexical._compile import compile_command, write_npz
 from asa.lexical.resources import ResourceError, package_dir
 
 __all__ = [
@@ -215,12 +215,14 @@ def write_arrays(arrays: dict[str, np.ndarray], path: Path) -> None:
     """Write the arrays as an uncompressed ``.npz`` file, atomically.
 
     Uncompressed: 4.2 MB instead of 1.4 MB on disk, but every `asa speak` that tags a word
-    then skips 30-50 ms of inflating it.
+    then skips 30-50 ms of inflating it; and each member aligned (see
+    :func:`asa.lexical._compile.write_npz`), so that its arrays are used from the memory map
+    of the file instead of being copied (3.3 MB of int32 arrays on every load).
     """
     from huge.atomic import atomic_output
 
     with atomic_output(path) as stream:
-        np.savez(stream, **arrays)
+        write_npz(stream, arrays, compressed=False)
 
 
 def _compile_installed() -> dict[str, np.ndarray]:

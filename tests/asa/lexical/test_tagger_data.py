@@ -135,3 +135,43 @@ def test_hash_slots_hold_every_key_even_when_they_collide():
         index = resources.FeatureIndex(b"\n".join(keys), starts, slots)
         assert [index.get(k.decode()) for k in keys] == list(range(1, len(keys) + 1))
         assert index.get("abcd") is None and index.get("d") is None
+
+
+def test_written_members_are_aligned_and_the_same_bytes_each_time(tmp_path):
+    import struct
+    import zipfile
+
+    from asa.lexical._compile import ALIGNMENT, write_npz
+
+    rng = np.random.default_rng(17)
+    arrays = {
+        "format": np.array([2], dtype=np.int32),
+        "text": np.frombuffer(b"odd length", dtype=np.uint8),
+        "numbers": rng.integers(-1000, 1000, size=777, dtype=np.int32),
+        "empty": np.zeros(0, dtype=np.int32),
+    }
+    first, second = tmp_path / "a.npz", tmp_path / "b.npz"
+    for path in (first, second):
+        with path.open("wb") as stream:
+            write_npz(stream, arrays, compressed=False)
+    assert first.read_bytes() == second.read_bytes()
+    data = first.read_bytes()
+    with zipfile.ZipFile(first) as archive:
+        for info in archive.infolist():
+            name_size, extra_size = struct.unpack("<HH", data[info.header_offset + 26 :][:4])
+            assert (info.header_offset + 30 + name_size + extra_size) % ALIGNMENT == 0
+    with np.load(first, allow_pickle=False) as stored:
+        assert sorted(stored.files) == sorted(arrays)
+        for name, array in arrays.items():
+            assert stored[name].dtype == array.dtype and np.array_equal(stored[name], array)
+    mapped = resources._mapped_arrays(first)
+    assert np.array_equal(mapped["numbers"], arrays["numbers"])
+    assert not mapped["numbers"].flags.writeable  # the file's memory, not a copy of it
+
+
+def test_shipped_arrays_are_used_in_place_not_copied():
+    from asa.lexical import pronouncing
+
+    for path in (tagger_data.SHIPPED, pronouncing.SHIPPED):
+        for name, array in resources._mapped_arrays(path).items():
+            assert array.size == 0 or not array.flags.writeable, (path.name, name)
