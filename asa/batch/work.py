@@ -78,10 +78,13 @@ def _read_text(path: Path) -> str:
 def _script(job: Job):
     path = Path(job.source)
     if job.kind == "text":
+        from asa.formats import FORMATS
         from asa.pipeline import speak
 
         text = _read_text(path)
-        return speak(text, job.settings, seed=job.seed)
+        # Tracks are rendered only when an output writes their frames (as in `asa speak`).
+        frames = any(FORMATS[fmt].frames for fmt, _ in job.outputs)
+        return speak(text, job.settings, seed=job.seed, frames=frames)
     if job.kind == "script":
         from asa.formats import read_script
 

@@ -1,6 +1,7 @@
 """The job function: one input to its outputs, never raising for a bad input."""
 
 import warnings
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -115,3 +116,31 @@ def test_an_internal_error_is_named_and_does_not_escape(tmp_path, monkeypatch):
     assert result.status == FAILED
     assert result.reason.startswith("internal error KeyError: 'tracks'")
     assert not Path(tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize(
+    ("outputs", "frames"), [(("huge", "bml", "wav"), False), (("bml", "json"), True)]
+)
+def test_tracks_are_rendered_only_for_outputs_with_frames(tmp_path, monkeypatch, outputs, frames):
+    import asa.pipeline
+    from asa.formats import write_script
+
+    text = b"Well, I *never* said that. Did you? Ten people came at 3 p.m."
+    job = replace(_job(tmp_path, "a.txt", text, outputs=outputs), settings=Settings(mouth=True))
+    real = asa.pipeline.speak
+    asked = []
+
+    def spy(text, settings=None, **options):
+        asked.append(options.get("frames", True))
+        return real(text, settings, **options)
+
+    monkeypatch.setattr(asa.pipeline, "speak", spy)
+    result = convert_one(job)
+    assert (result.status, asked) == (DONE, [frames])
+    # The same bytes as the outputs of a script whose tracks were rendered.
+    rendered = real(text.decode(), job.settings, seed=job.seed)
+    for fmt, path in job.outputs:
+        expected = tmp_path / "expected" / Path(path).name
+        expected.parent.mkdir(exist_ok=True)
+        write_script(rendered, expected, format=fmt, **job.settings.writer_options(fmt))
+        assert Path(path).read_bytes() == expected.read_bytes(), fmt
