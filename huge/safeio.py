@@ -14,7 +14,6 @@
 
 from __future__ import annotations
 
-import json
 import os
 import re
 import stat
@@ -204,6 +203,8 @@ def loads_json(text: str | bytes, *, max_depth: int = MAX_JSON_DEPTH):
     UnicodeDecodeError
         Bytes that are not UTF-8.
     """
+    import json  # not at the top: `asa speak` needs this module before its speech starts
+
     if isinstance(text, bytes):
         text = text.decode("utf-8")
     data = text.encode("utf-8", "surrogatepass")

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
@@ -87,6 +86,8 @@ def format_table(document: Document) -> str:
 
 def json_lines(document: Document) -> str:
     """The analysis as JSON lines: one object per token, ``sentence`` and ``index`` first."""
+    import json
+
     out = []
     index = 0
     for number, sentence in enumerate(document.sentences):

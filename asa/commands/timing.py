@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from typing import TYPE_CHECKING
 
@@ -104,6 +103,8 @@ def run(args: argparse.Namespace) -> int:
             )
         write_wav(speech, args.wav)
     if args.json:
+        import json
+
         json.dump(_as_json(speech), sys.stdout, ensure_ascii=False, indent=1)
         sys.stdout.write("\n")
     else:

@@ -37,7 +37,7 @@ print(json.dumps(sorted(sys.modules)))
 
 # The modules loaded when espeak's helping copy is forked, that is when the speech starts.
 _AT_FORK_PROBE = """
-import json, os, sys
+import os, sys
 at_fork = []
 fork = os.fork
 def recording_fork():
@@ -49,6 +49,7 @@ try:
     main(sys.argv[1:])
 except SystemExit as exit:
     assert not exit.code, exit.code
+import json  # here: it is one of the modules the speech must not wait for
 print(json.dumps(at_fork[0] if at_fork else None))
 """
 
@@ -103,6 +104,7 @@ def test_speak_starts_speaking_before_numpy_and_the_later_stages_load(tmp_path):
     assert _third_party(top) == {"asa", "huge", "punkt"}
     later = {"asa.motion", "asa.script", "asa.inducement", "asa.lipsync", "huge.model"}
     later |= {"huge.sync", "huge.face", "huge.animate", "asa.formats.bml", "asa.speech.wav"}
+    later |= {"json"}  # the gesture model's reader
     assert not modules & later
     assert {"asa.lexical.analyze", "asa.speech.espeak", "asa.pipeline"} <= modules
 
