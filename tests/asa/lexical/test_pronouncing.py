@@ -82,3 +82,15 @@ def test_the_make_target_regenerates_the_shipped_bytes(tmp_path, capsys):
     assert pronouncing.main(["-h"]) == 2
     assert pronouncing.main([str(tmp_path / "missing" / "x.npz")]) == 2
     assert "pronouncing: error:" in capsys.readouterr().err
+
+
+def test_a_table_whose_words_do_not_match_their_rows_is_refused(tmp_path):
+    arrays = pronouncing.compile_arrays({f"w{i:04d}": "K AE1 T" for i in range(1200)}, source="t")
+    joined = arrays["words"].copy()
+    joined[np.flatnonzero(joined == ord("\n"))[5]] = ord("x")  # two words run together
+    wide = arrays["words"].astype(np.int32)  # the same values, four bytes each
+    for name, words in (("joined", joined), ("wide", wide)):
+        path = tmp_path / f"{name}.npz"
+        np.savez(path, **{**arrays, "words": words})
+        with pytest.raises(ResourceError, match="inconsistent arrays"):
+            pronouncing.load(path)
