@@ -16,6 +16,8 @@ __all__ = [
     "read_text",
 ]
 
+_BYTE_ORDER_MARK = b"\xef\xbb\xbf"
+
 
 def add_text_arguments(parser, *, what: str = "the text to speak") -> None:
     """Add ``TEXT`` and ``-f/--file`` to an argparse parser."""
@@ -31,8 +33,12 @@ def decode_text(data: bytes, *, source: str) -> str:
     ParameterError
         When the bytes are not UTF-8; the message gives the byte offset.
     """
+    # As the "utf-8-sig" codec decodes (the offset counted after the mark), without loading
+    # that codec before the speech can start.
+    if data.startswith(_BYTE_ORDER_MARK):
+        data = data[len(_BYTE_ORDER_MARK) :]
     try:
-        return data.decode("utf-8-sig")
+        return data.decode("utf-8")
     except UnicodeDecodeError as error:
         raise ParameterError(
             f"{source} is not valid UTF-8 (bad byte at offset {error.start}); "

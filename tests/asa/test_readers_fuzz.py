@@ -18,7 +18,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from asa.errors import AsaError
+from asa.errors import AsaError, ParameterError
 from asa.formats import FORMATS
 from asa.pipeline import speak
 from asa.speech.imported import read_timing
@@ -145,3 +145,23 @@ def test_text_decoding_raises_only_its_own_errors(data):
         assert check_argument_text(argument) == argument
     except OWN_ERRORS:
         pass
+
+
+@FUZZ
+@given(
+    data=st.one_of(
+        st.binary(max_size=60),
+        st.binary(max_size=60).map(lambda tail: b"\xef\xbb\xbf" + tail),
+        st.text(max_size=30).map(lambda text: ("\ufeff" + text).encode("utf-8")),
+    )
+)
+def test_text_decoding_is_the_utf_8_sig_codec(data):
+    # decode_text drops the byte-order mark itself (the codec is not loaded before a
+    # speech starts); text and error offsets must be the codec's.
+    try:
+        expected = data.decode("utf-8-sig")
+    except UnicodeDecodeError as error:
+        with pytest.raises(ParameterError, match=f"bad byte at offset {error.start}\\)"):
+            decode_text(data, source="fuzz")
+    else:
+        assert decode_text(data, source="fuzz") == expected
