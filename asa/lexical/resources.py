@@ -72,9 +72,11 @@ class FeatureIndex(Mapping):
     Features found once are remembered, as most words of a text share them.
     """
 
-    def __init__(self, text: bytes, starts, slots) -> None:
+    def __init__(self, text: bytes | memoryview, starts, slots) -> None:
         import numpy as np
 
+        # A memoryview of the mapped file is read only where a lookup compares: the 1.9 MB
+        # of features are neither copied nor kept resident.
         self._text = text
 
         # Memoryviews of native int32 give plain ints on indexing, not numpy scalars.
@@ -115,7 +117,7 @@ class FeatureIndex(Mapping):
         return len(self._starts) - 1
 
     def __iter__(self) -> Iterator[str]:
-        return iter(self._text.decode("utf-8").split("\n") if len(self) else ())
+        return iter(str(self._text, "utf-8").split("\n") if len(self) else ())
 
 
 class TaggerModel:
@@ -385,7 +387,7 @@ def _load_tagger(path: Path | None = None) -> TaggerModel:
     # Row 0 (no weights) first; columns reversed (see TaggerModel.tags).
     row_starts = np.concatenate([[0], starts.astype(np.intp)])
     reversed_columns = np.uint8(len(classes) - 1) - columns
-    index = FeatureIndex(text.tobytes(), offsets, slots)
+    index = FeatureIndex(text.data, offsets, slots)
     return TaggerModel(
         classes,
         index,
