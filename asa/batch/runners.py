@@ -81,6 +81,21 @@ def _pool(workers: int) -> ProcessPoolExecutor:
     )
 
 
+def _end_broken(pool: ProcessPoolExecutor) -> None:
+    # A broken pool can hang its own shutdown on CPython before 3.14: the pool's thread
+    # sends its other workers SIGTERM and then waits for them, forever for one that
+    # outlives it (seen in 1 run in about 40 of the dying-worker test, on 3.11.7). Every
+    # job of a broken pool has failed already, so its workers are killed first.
+    kill = getattr(pool, "kill_workers", None)  # Python 3.14+
+    if kill is not None:
+        kill()
+    else:
+        processes = getattr(pool, "_processes", None) or {}
+        for process in list(processes.values()):
+            process.kill()
+    pool.shutdown(wait=True, cancel_futures=True)
+
+
 def run_local(
     jobs: Iterator[Job], *, workers: int, function: JobFunction = convert_one
 ) -> Iterator[Result]:
@@ -112,6 +127,7 @@ def run_local(
     suspects: deque[Job] = deque()
     pending: dict[Future, tuple[Job, bool]] = {}
     exhausted = False
+    broken = False
     deaths = 0
     pool = _pool(workers)
 
@@ -184,10 +200,13 @@ def run_local(
                     else:
                         deaths = 0
                         yield result
-                pool.shutdown(wait=True, cancel_futures=True)
+                _end_broken(pool)
                 pool = _pool(workers)
     finally:
-        pool.shutdown(wait=True, cancel_futures=True)
+        if broken:
+            _end_broken(pool)  # a batch given up on (DEATHS_IN_A_ROW) ends here
+        else:
+            pool.shutdown(wait=True, cancel_futures=True)
 
 
 def _check_address(address: str) -> None:

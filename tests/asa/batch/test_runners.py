@@ -21,10 +21,25 @@ def helpers(tmp_path, monkeypatch):
         textwrap.dedent(
             """
             import os
+            import signal
+            import time
             from asa.batch.work import Result
 
             def always_die(job):
                 os._exit(3)
+
+            def stubborn(job):
+                # The first time: outlive the pool's SIGTERM while another worker dies.
+                marker = os.environ["ASA_TEST_MARKER"]
+                if "bomb" in job.relative:
+                    while not os.path.exists(marker):
+                        time.sleep(0.01)
+                    os._exit(3)
+                if not os.path.exists(marker):
+                    signal.signal(signal.SIGTERM, signal.SIG_IGN)
+                    open(marker, "w").close()
+                    time.sleep(120)
+                return Result(relative=job.relative, status="done")
 
             def echo(job):
                 if "bomb" in job.relative:
@@ -72,6 +87,23 @@ def test_a_dying_worker_fails_only_its_own_input(helpers):
     failed = sorted(name for name, result in results.items() if result.status == FAILED)
     assert failed == ["bomb-a.txt", "bomb-b.txt"]
     assert "worker process died" in results["bomb-a.txt"].reason
+
+
+@pytest.mark.timeout(60)
+def test_a_worker_that_outlives_a_broken_pool_does_not_hang_the_batch(
+    helpers, tmp_path, monkeypatch
+):
+    # CPython's own shutdown of a broken pool would wait for it for ever.
+    monkeypatch.setenv("ASA_TEST_MARKER", str(tmp_path / "started"))
+    # (A third job: its submission makes the pool watch both workers; CPython 3.11 can miss
+    # the death of a worker spawned by the latest submission until another event.)
+    names = ["stubborn.txt", "bomb.txt", "plain.txt"]
+    results = {r.relative: r for r in run_local(_jobs(names), workers=2, function=helpers.stubborn)}
+    assert {name: r.status for name, r in results.items()} == {
+        "stubborn.txt": DONE,
+        "bomb.txt": FAILED,
+        "plain.txt": DONE,
+    }
 
 
 def test_closing_the_results_stops_taking_jobs(helpers):
