@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import contextlib
 import os
-import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 from typing import BinaryIO
@@ -30,6 +29,28 @@ def is_temporary_name(name: str) -> bool:
     return name.startswith((_PREFIX, _OLD_PREFIX)) and name.endswith(_SUFFIX)
 
 
+# O_EXCL: a name someone else holds is never opened, a fresh one is tried instead.
+_FLAGS = os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0)
+_ATTEMPTS = 100
+
+
+def _create_temporary(target: Path) -> tuple[int, str]:
+    """A new private (0600) file next to ``target``: its descriptor and path.
+
+    What :func:`tempfile.mkstemp` does, without importing :mod:`tempfile` (its ``random``
+    and ``hashlib`` cost a few milliseconds of a command's start-up): 48 random bits from
+    ``os.urandom`` name the file, and ``O_EXCL`` makes sure it is new.
+    """
+    folder = target.parent
+    for _ in range(_ATTEMPTS):
+        temporary = os.path.join(folder, f"{_PREFIX}{target.name}.{os.urandom(6).hex()}{_SUFFIX}")
+        try:
+            return os.open(temporary, _FLAGS, 0o600), temporary
+        except FileExistsError:
+            continue
+    raise FileExistsError(f"no free temporary name next to {str(target)!r}")
+
+
 def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
@@ -45,7 +66,8 @@ def atomic_output(path: str | os.PathLike[str]) -> Iterator[BinaryIO]:
     because syncing every file cost about 5 ms each, most of the work of a short batch item.
 
     The new file keeps the permissions of the file it replaces, or gets those a plain
-    ``open()`` would give (0666 less the umask); ``mkstemp``'s private 0600 is not kept.
+    ``open()`` would give (0666 less the umask): the temporary is created private (0600)
+    and gets that mode just before the rename.
     Only a regular file is ever replaced: a device, FIFO, socket, folder or symbolic link
     at ``path`` is an error (see :func:`huge.safeio.check_output_path`).
 
@@ -68,9 +90,7 @@ def atomic_output(path: str | os.PathLike[str]) -> Iterator[BinaryIO]:
     """
     target = Path(path)
     check_output_path(target)
-    handle, temporary = tempfile.mkstemp(
-        prefix=f"{_PREFIX}{target.name}.", suffix=_SUFFIX, dir=target.parent
-    )
+    handle, temporary = _create_temporary(target)
     try:
         with os.fdopen(handle, "wb") as stream:
             yield stream

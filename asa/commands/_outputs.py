@@ -6,12 +6,15 @@ cannot be written: every output is first checked (format, folder), then rendered
 temporary file next to its target (:mod:`huge.atomic`), and only when all of them are on
 disk are they moved into place. A target that already exists is never clobbered by a run
 that fails.
+
+Rendering in memory copies nothing: a writer's pieces are kept as they are
+(:class:`RenderedOutput`) and go to the file one after the other, where a ``BytesIO`` would
+copy every piece into one growing buffer (9 MB of fresh memory for the WAV of a long text).
 """
 
 from __future__ import annotations
 
 import contextlib
-import io
 import os
 import sys
 from dataclasses import dataclass
@@ -25,7 +28,15 @@ from asa.settings import Settings
 from huge.atomic import atomic_output
 from huge.safeio import check_output_path
 
-__all__ = ["Output", "add_format_option", "check_distinct", "plan_output", "write_outputs"]
+__all__ = [
+    "Output",
+    "RenderedOutput",
+    "add_format_option",
+    "check_distinct",
+    "plan_output",
+    "render_output",
+    "write_outputs",
+]
 
 
 def add_format_option(parser, *, help: str, dest: str = "format", action: str = "store") -> None:
@@ -121,10 +132,67 @@ def check_distinct(outputs: list[Output]) -> None:
         seen[key] = output.destination
 
 
-def _render(script: Script, output: Output) -> bytes:
-    buffer = io.BytesIO()
-    FORMATS[output.format].writer(script, buffer, **output.options)
-    return buffer.getvalue()
+class RenderedOutput:
+    """A write-only binary stream that keeps what is written, piece by piece, uncopied.
+
+    ``bytes`` and read-only buffers (``memoryview.toreadonly()``, a numpy array that is
+    not writeable) are kept as they are: a writer hands over a read-only buffer only when
+    the memory under it stays as it is until the output is written (as the WAV writer's
+    samples of the speech, which nothing changes while :func:`write_outputs` runs).
+    Anything else (a ``bytearray``, a writable view) is copied, as the ``write`` of any
+    stream must assume its caller may reuse the buffer.
+
+    Attributes
+    ----------
+    pieces : list of bytes or memoryview
+        What was written, in order.
+    size : int
+        Bytes written.
+    """
+
+    def __init__(self) -> None:
+        self.pieces: list[bytes | memoryview] = []
+        self.size = 0
+
+    def write(self, data) -> int:
+        """Keep ``data`` (a bytes-like object); returns its length in bytes."""
+        if type(data) is bytes:
+            piece = data
+        else:
+            view = memoryview(data)
+            if view.readonly and view.c_contiguous:
+                piece = view if view.format == "B" and view.ndim == 1 else view.cast("B")
+            else:
+                piece = view.tobytes()
+        if len(piece):
+            self.pieces.append(piece)
+            self.size += len(piece)
+        return len(piece)
+
+    def writable(self) -> bool:
+        return True
+
+    def seekable(self) -> bool:
+        return False
+
+    def flush(self) -> None:
+        """Nothing to flush: the pieces are only kept."""
+
+    def getvalue(self) -> bytes:
+        """Every piece joined (a copy; for tests and small outputs)."""
+        return b"".join(self.pieces)
+
+    def write_to(self, stream) -> None:
+        """Write every piece to ``stream``, in order."""
+        for piece in self.pieces:
+            stream.write(piece)
+
+
+def render_output(script: Script, output: Output) -> RenderedOutput:
+    """The bytes of ``output`` for ``script``, in memory (the writer's errors propagate)."""
+    rendered = RenderedOutput()
+    FORMATS[output.format].writer(script, rendered, **output.options)
+    return rendered
 
 
 def write_outputs(script: Script, outputs: list[Output]) -> None:
@@ -141,15 +209,15 @@ def write_outputs(script: Script, outputs: list[Output]) -> None:
         rename in the last step, which would stop at the file it names).
     """
     check_distinct(outputs)
-    rendered = [(output, _render(script, output)) for output in outputs]
+    rendered = [(output, render_output(script, output)) for output in outputs]
     files = [(output, data) for output, data in rendered if output.destination != "-"]
     # Every temporary file is written before the first one replaces its target: a failing
     # write unwinds all of them (huge.atomic removes its temporary on any exception).
     with contextlib.ExitStack() as stack:
         streams = [stack.enter_context(atomic_output(o.destination)) for o, _ in files]
         for stream, (_, data) in zip(streams, files, strict=True):
-            stream.write(data)
+            data.write_to(stream)
     for output, data in rendered:
         if output.destination == "-":
-            sys.stdout.buffer.write(data)
+            data.write_to(sys.stdout.buffer)
             sys.stdout.buffer.flush()

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import dataclasses
 from typing import IO, Any
+
+import numpy as np
 
 from asa.formats._common import check_options
 from asa.script import Script
@@ -21,4 +24,11 @@ def write(script: Script, stream: IO[bytes], **options: Any) -> None:
         read from a file), or its samples are not mono 16-bit PCM.
     """
     check_options("wav", options, {})
-    write_wav_stream(script.speech, stream)
+    speech = script.speech
+    if isinstance(speech.audio, np.ndarray) and speech.audio.flags.writeable:
+        # The samples go out as a read-only view: a stream that keeps what it is given
+        # (asa.commands._outputs.RenderedOutput) keeps them uncopied.
+        samples = speech.audio.view()
+        samples.flags.writeable = False
+        speech = dataclasses.replace(speech, audio=samples)
+    write_wav_stream(speech, stream)
