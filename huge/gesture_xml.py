@@ -34,6 +34,7 @@ the gesture), and reports every problem of a file at once, with line numbers.
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -151,6 +152,10 @@ def write_timeline(
 ) -> None:
     """Write a timeline as HUGE gesture XML (UTF-8 bytes).
 
+    The bytes are those lxml's ``tostring(..., pretty_print=True)`` gives for the document,
+    written from a template: an element per word or gesture built in lxml cost more than
+    the rest of a file.
+
     Parameters
     ----------
     timeline : Timeline
@@ -171,60 +176,108 @@ def write_timeline(
         cannot carry (control characters).
     """
     try:
-        root = _build(timeline, words, text)
+        document = _document(timeline, words, text)
     except ValueError as error:
         if isinstance(error, ParameterError):
             raise
         raise ParameterError(
             f"cannot write gesture XML: {error}; remove control characters"
         ) from None
-    stream.write(etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True))
+    stream.write(document.encode("utf-8"))
 
 
-def _build(timeline: Timeline, words: Iterable[Any] | None, text: str | None) -> etree._Element:
-    root = etree.Element("gestures")
-    root.set("version", str(FORMAT_VERSION))
-    root.set("duration", _SECONDS.format(timeline.duration))
+# Strings libxml2 writes as they are: no markup characters, no control characters, nothing
+# lxml refuses (surrogates, U+FFFE/U+FFFF). Any other string is escaped by lxml itself.
+_PLAIN_ATTRIBUTE = re.compile(
+    "[\x20\x21\x23-\x25\x27-\x3b\x3d\x3f-\x7e\xa0-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]*"
+)
+_PLAIN_TEXT = re.compile(
+    "[\t\n\x20-\x25\x27-\x3b\x3d\x3f-\x7e\xa0-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]*"
+)
+
+
+def _attribute(value: str) -> str:
+    """``value`` as lxml writes it inside double quotes (ValueError where lxml refuses it)."""
+    if _PLAIN_ATTRIBUTE.fullmatch(value):
+        return value
+    element = etree.Element("x")
+    element.set("a", value)
+    return etree.tostring(element, encoding="unicode")[len('<x a="') : -len('"/>')]
+
+
+def _text(value: str) -> str:
+    """``value`` as lxml writes it as element text (ValueError where lxml refuses it)."""
+    if _PLAIN_TEXT.fullmatch(value):
+        return value
+    element = etree.Element("x")
+    element.text = value
+    return etree.tostring(element, encoding="unicode")[len("<x>") : -len("</x>")]
+
+
+def _document(timeline: Timeline, words: Iterable[Any] | None, text: str | None) -> str:
+    lines = [
+        "<?xml version='1.0' encoding='UTF-8'?>",
+        f'<gestures version="{FORMAT_VERSION}" duration="{_SECONDS.format(timeline.duration)}"',
+    ]
+    body: list[str] = []
     for name in sorted(timeline.meta):
-        meta = etree.SubElement(root, "meta")
-        meta.set("name", str(name))
-        meta.set("value", str(timeline.meta[name]))
+        value = _attribute(str(timeline.meta[name]))
+        body.append(f'  <meta name="{_attribute(str(name))}" value="{value}"/>')
     if text is not None:
-        etree.SubElement(root, "text").text = text
+        body.append(f"  <text>{_text(text)}</text>")
     if words is not None:
-        container = etree.SubElement(root, "words")
-        for word in words:
-            word_text, start, end = _word_fields(word)
-            element = etree.SubElement(container, "word")
-            element.set("text", word_text)
-            element.set("start", _SECONDS.format(start))
-            element.set("end", _SECONDS.format(end))
-            anchor = getattr(word, "anchor", None)
-            if anchor is not None:
-                element.set("anchor", _SECONDS.format(float(anchor)))
-            char_start = getattr(word, "char_start", None)
-            char_end = getattr(word, "char_end", None)
-            if char_start is not None and char_end is not None:
-                element.set("char-start", str(int(char_start)))
-                element.set("char-end", str(int(char_end)))
-            features = getattr(word, "features", None) or {}
-            for name in sorted(features):
-                feature = etree.SubElement(element, "feature")
-                feature.set("name", str(name))
-                feature.set("value", str(features[name]))
+        entries = _word_lines(words)
+        body += ["  <words>", *entries, "  </words>"] if entries else ["  <words/>"]
     for gesture in timeline.gestures:
-        element = etree.SubElement(root, "gesture")
-        element.set("type", gesture.kind)
-        element.set("direction", gesture.direction)
-        element.set("amplitude", _DEGREES.format(gesture.amplitude))
-        element.set("start", _SECONDS.format(gesture.start))
-        element.set("end", _SECONDS.format(gesture.end))
-        element.set("peak", _SECONDS.format(gesture.peak))
+        extra = ""
         if gesture.cycles != 1:
-            element.set("cycles", str(gesture.cycles))
+            extra += f' cycles="{gesture.cycles}"'
         if gesture.decay != 0.0:
-            element.set("decay", _FRACTION.format(gesture.decay))
-    return root
+            extra += f' decay="{_FRACTION.format(gesture.decay)}"'
+        body.append(
+            f'  <gesture type="{_attribute(gesture.kind)}"'
+            f' direction="{_attribute(gesture.direction)}"'
+            f' amplitude="{_DEGREES.format(gesture.amplitude)}"'
+            f' start="{_SECONDS.format(gesture.start)}" end="{_SECONDS.format(gesture.end)}"'
+            f' peak="{_SECONDS.format(gesture.peak)}"{extra}/>'
+        )
+    if body:
+        lines[-1] += ">"
+        lines += [*body, "</gestures>"]
+    else:
+        lines[-1] += "/>"
+    lines.append("")
+    return "\n".join(lines)
+
+
+def _word_lines(words: Iterable[Any]) -> list[str]:
+    lines = []
+    seconds = _SECONDS.format
+    for word in words:
+        word_text, start, end = _word_fields(word)
+        line = (
+            f'    <word text="{_attribute(word_text)}" start="{seconds(start)}"'
+            f' end="{seconds(end)}"'
+        )
+        anchor = getattr(word, "anchor", None)
+        if anchor is not None:
+            line += f' anchor="{seconds(float(anchor))}"'
+        char_start = getattr(word, "char_start", None)
+        char_end = getattr(word, "char_end", None)
+        if char_start is not None and char_end is not None:
+            line += f' char-start="{int(char_start)}" char-end="{int(char_end)}"'
+        features = getattr(word, "features", None) or {}
+        if not features:
+            lines.append(line + "/>")
+            continue
+        lines.append(line + ">")
+        for name in sorted(features):
+            lines.append(
+                f'      <feature name="{_attribute(str(name))}"'
+                f' value="{_attribute(str(features[name]))}"/>'
+            )
+        lines.append("    </word>")
+    return lines
 
 
 # --------------------------------------------------------------------------- reading

@@ -601,7 +601,9 @@ def write_table(
         raise ValueError("the prefix of a table may not hold a NUL byte")
     stream.write(prefix)
     for chunk in _table_chunks(fields, n):
-        stream.write(chunk)
+        # Read-only: the block is nobody else's, so a stream may keep it without a copy
+        # (asa.commands._outputs.RenderedOutput).
+        stream.write(memoryview(chunk).toreadonly())
 
 
 def _table_chunks(fields: Sequence[np.ndarray | bytes], n: int):
