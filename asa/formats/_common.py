@@ -231,7 +231,7 @@ def number_chars(values: np.ndarray, decimals: int, *, trim: bool = False) -> np
     return Numbers(values, decimals, trim=trim).chars()
 
 
-_BLOCK = 8192
+_BLOCK = 16384
 
 
 @dataclass(frozen=True)
@@ -536,7 +536,7 @@ def strings_chars(strings: Sequence[bytes]) -> np.ndarray:
 
 _SAMPLE = 1 << 16
 _NUL_SHARE = 20  # above one NUL in this many bytes translate() wins (measured: 15-25)
-_TABLE_BLOCK = 1 << 21  # bytes of a block of rows (a few thousand rows)
+_TABLE_BLOCK = 1 << 20  # bytes of a block of rows (a thousand or more; half the L2 cache)
 _WORDS = {8: np.uint64, 4: np.uint32, 2: np.uint16, 1: np.uint8}
 
 
@@ -632,6 +632,7 @@ def _table_chunks(fields: Sequence[np.ndarray | bytes], n: int):
     # as 8-, 4-, 2- and 1-byte words: one strided copy per word size is several times
     # faster than numpy's copy of short byte rows.
     step = max(1, min(_BLOCK, _TABLE_BLOCK // len(template)))
+    step = -(-n // -(-n // step))  # blocks of equal size: no last block of a few rows
     pieces = [
         (offset + start, start, size, field)
         for offset, field in slots
@@ -645,9 +646,17 @@ def _table_chunks(fields: Sequence[np.ndarray | bytes], n: int):
     ]
     numbers = [(offset, field) for offset, field in slots if isinstance(field, Numbers)]
     dense = None  # whether NULs are many (decided on the first block)
+    reused = None
     for begin in range(0, n, step):
         end = min(begin + step, n)
-        buffer = template * (end - begin)
+        if slots and end - begin == step:
+            # Every slot is written whole in every block and the text handed on is a new
+            # object (the NULs deleted), so one block's buffer serves every block.
+            if reused is None:
+                reused = template * step
+            buffer = reused
+        else:
+            buffer = template * (end - begin)
         block = np.frombuffer(buffer, dtype=np.uint8).reshape(end - begin, len(template))
         for offset, field in numbers:
             field.render(block[:, offset : offset + field.width], begin, end)

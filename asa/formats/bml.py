@@ -80,7 +80,6 @@ import bisect
 import dataclasses
 import re
 from collections.abc import Callable, Sequence
-from operator import attrgetter
 from typing import IO, Any
 
 import numpy as np
@@ -494,9 +493,12 @@ def _phoneme_notes(script: Script, cues: list) -> list:
     phonemes = script.speech.phonemes
     if not cues or not phonemes:
         return []
-    symbol, start, end, word, stress = zip(
-        *map(attrgetter("symbol", "start", "end", "word", "stress"), phonemes), strict=True
-    )
+    # One comprehension per field: several times faster than zip(*map(attrgetter(...))).
+    symbol = [p.symbol for p in phonemes]
+    start = [p.start for p in phonemes]
+    end = [p.end for p in phonemes]
+    word = [p.word for p in phonemes]
+    stress = [p.stress for p in phonemes]
     fields = [
         _TAG,
         b'phoneme symbol="',

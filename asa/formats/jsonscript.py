@@ -46,7 +46,6 @@ import json
 import math
 from collections.abc import Mapping, Sequence
 from json.encoder import encode_basestring
-from operator import attrgetter
 from typing import IO, Any
 
 import numpy as np
@@ -128,14 +127,17 @@ def _integers(values: Sequence[int | None]) -> np.ndarray:
 _NO_INTEGER = np.iinfo(np.int64).min
 
 
-def _object_list(members: list[tuple[str, Any]], n: int, *, indent: int, extra=None) -> bytes:
+_Text = list  # pieces of text (bytes or read-only views), written one after the other
+
+
+def _object_list(members: list[tuple[str, Any]], n: int, *, indent: int, extra=None) -> _Text:
     """A list of ``n`` flat objects as json.dumps(indent=2) writes it at depth ``indent``.
 
     ``members`` are (key, field of :func:`table_bytes`) in order; ``extra`` is a field of
     members some objects add at their end (padded rows, empty for the others).
     """
     if not n:
-        return b"[]"
+        return [b"[]"]
     inner, member = " " * (indent + 2), " " * (indent + 4)
     fields: list[Any] = [f"{inner}{{\n".encode("ascii")]
     for i, (key, field) in enumerate(members):
@@ -144,17 +146,20 @@ def _object_list(members: list[tuple[str, Any]], n: int, *, indent: int, extra=N
     if extra is not None:
         fields.append(extra)
     fields.append(f"\n{inner}}},\n".encode("ascii"))
-    body = bytes(table_bytes(fields, n))
-    return b"[\n" + body[:-2] + f"\n{' ' * indent}]".encode("ascii")
+    body = memoryview(table_bytes(fields, n)).toreadonly()
+    return [b"[\n", body[:-2], f"\n{' ' * indent}]".encode("ascii")]
 
 
-def _words(speech: Speech) -> bytes:
+def _words(speech: Speech) -> _Text:
     words = speech.words
     if not words:
-        return b"[]"
-    text, char_start, char_end, start, end = zip(
-        *map(attrgetter("text", "char_start", "char_end", "start", "end"), words), strict=True
-    )
+        return [b"[]"]
+    # One comprehension per field: several times faster than zip(*map(attrgetter(...))).
+    text = [w.text for w in words]
+    char_start = [w.char_start for w in words]
+    char_end = [w.char_end for w in words]
+    start = [w.start for w in words]
+    end = [w.end for w in words]
     return _object_list(
         [
             ("text", _texts(text)),
@@ -168,13 +173,15 @@ def _words(speech: Speech) -> bytes:
     )
 
 
-def _phonemes(speech: Speech) -> bytes:
+def _phonemes(speech: Speech) -> _Text:
     phonemes = speech.phonemes
     if not phonemes:
-        return b"[]"
-    symbol, start, end, word, stress = zip(
-        *map(attrgetter("symbol", "start", "end", "word", "stress"), phonemes), strict=True
-    )
+        return [b"[]"]
+    symbol = [p.symbol for p in phonemes]
+    start = [p.start for p in phonemes]
+    end = [p.end for p in phonemes]
+    word = [p.word for p in phonemes]
+    stress = [p.stress for p in phonemes]
     return _object_list(
         [
             ("symbol", _texts(symbol)),
@@ -188,10 +195,10 @@ def _phonemes(speech: Speech) -> bytes:
     )
 
 
-def _sentences(speech: Speech) -> bytes:
+def _sentences(speech: Speech) -> _Text:
     sentences = speech.sentences
     if not sentences:
-        return b"[]"
+        return [b"[]"]
     fields = [
         b"      [\n        ",
         _floats([a for a, _ in sentences]),
@@ -199,10 +206,11 @@ def _sentences(speech: Speech) -> bytes:
         _floats([b for _, b in sentences]),
         b"\n      ],\n",
     ]
-    return b"[\n" + bytes(table_bytes(fields, len(sentences)))[:-2] + b"\n    ]"
+    body = memoryview(table_bytes(fields, len(sentences))).toreadonly()
+    return [b"[\n", body[:-2], b"\n    ]"]
 
 
-def _gestures(timeline: Timeline) -> bytes:
+def _gestures(timeline: Timeline) -> _Text:
     gestures = timeline.gestures
     # Only multi-cycle gestures carry cycles and decay, so other scripts keep their bytes.
     extra = [
@@ -301,13 +309,20 @@ def write(script: Script, stream: IO[bytes], **options: Any) -> None:
         "sentences": _sentences(speech),
         "gestures": _gestures(script.timeline),
     }
+    # The head is cut at its marks (in document order) and the lists go between the cuts,
+    # so the long texts are never copied into a document that grows.
+    pieces: list[bytes | memoryview] = []
+    begin = 0
     for key, text in lists.items():
-        head = head.replace(
-            f"{json.dumps(key)}: {_MARKS[key]}".encode(), f"{json.dumps(key)}: ".encode() + text, 1
-        )
-    head = head[: head.rindex(b"}")].rstrip()
+        mark = f"{json.dumps(key)}: {_MARKS[key]}".encode()
+        at = head.index(mark, begin)
+        pieces += [head[begin : at + len(mark) - len(str(_MARKS[key]))], *text]
+        begin = at + len(mark)
+    tail = head[begin:]
+    pieces.append(tail[: tail.rindex(b"}")].rstrip())
     names = _channel_names(tracks)
-    stream.write(head)
+    for piece in pieces:
+        stream.write(piece)
     stream.write(
         (
             ',\n  "tracks": {\n'

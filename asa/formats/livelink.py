@@ -215,8 +215,10 @@ def write(script: Script, stream: IO[bytes], **options: Any) -> None:
     take = _Take(tracks)
     stream.write(header + b"\n")
     # A block of frames at a time, from resampling to text: all of it stays in the cache.
-    for begin in range(0, n_frames, _FRAMES_PER_BLOCK):
-        frames = np.arange(begin, min(begin + _FRAMES_PER_BLOCK, n_frames))
+    # Blocks of equal size: a last block of a few frames would cost a whole one's calls.
+    step = -(-n_frames // -(-n_frames // _FRAMES_PER_BLOCK))
+    for begin in range(0, n_frames, step):
+        frames = np.arange(begin, min(begin + step, n_frames))
         columns = take.columns(frames / fps)
         # Every column is formatted once (the left and right shapes of a pair share theirs).
         texts = dict(zip(columns, number_columns(list(columns.values()), 6), strict=True))
@@ -228,7 +230,7 @@ def write(script: Script, stream: IO[bytes], **options: Any) -> None:
         write_table(stream, fields, frames.size)
 
 
-_FRAMES_PER_BLOCK = 4096
+_FRAMES_PER_BLOCK = 8192
 
 
 class _Take:
@@ -291,17 +293,31 @@ _SOURCES: dict[str, str] = {
 
 
 def _mouth_shapes(resampled: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-    """The ARKit mouth shapes' weights per frame from the resampled lip-sync channels."""
+    """The ARKit mouth shapes' weights per frame from the resampled lip-sync channels.
+
+    Shapes of the same terms (the left and right of a pair) share one array.
+    """
+    made: dict[tuple, np.ndarray] = {}
     shapes = {}
     for name, terms in MOUTH_SHAPES.items():
-        # The sum as numpy adds into a zero column: 0.0 + each term in turn.
-        column = np.zeros_like(resampled["jaw_open"])
-        for channel, factor in terms:
-            column += factor * resampled[channel]
-        shapes[name] = column
-    shapes["MouthClose"] = resampled["jaw_open"] * resampled["mouth_close"]
-    # + 0.0: never "-0.000000".
-    return {name: np.clip(values, 0.0, 1.0) + 0.0 for name, values in shapes.items()}
+        if terms not in made:
+            # The terms summed in turn; the clip's + 0.0 turns a -0.0 into 0.0 as a zero
+            # column to add into would.
+            (channel, factor), *rest = terms
+            column = factor * resampled[channel]
+            for channel, factor in rest:
+                column += factor * resampled[channel]
+            made[terms] = _clipped(column)
+        shapes[name] = made[terms]
+    shapes["MouthClose"] = _clipped(resampled["jaw_open"] * resampled["mouth_close"])
+    return shapes
+
+
+def _clipped(weights: np.ndarray) -> np.ndarray:
+    """``weights`` (a fresh array) clipped to [0, 1] in place; + 0.0: never "-0.000000"."""
+    np.clip(weights, 0.0, 1.0, out=weights)
+    weights += 0.0
+    return weights
 
 
 def frame_values(channels) -> np.ndarray:
