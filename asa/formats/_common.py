@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
 from typing import IO, Any
 
 import numpy as np
@@ -234,20 +233,25 @@ def number_chars(values: np.ndarray, decimals: int, *, trim: bool = False) -> np
 _BLOCK = 16384
 
 
-@dataclass(frozen=True)
 class _Layout:
-    """Where a column of numbers puts its sign, whole digits, point and decimals."""
+    """Where a column of numbers puts its sign, whole digits, point and decimals.
 
-    decimals: int
-    trim: bool
-    signs: int  # 1: a sign column in front
-    digits: int  # columns of the whole part
-    tolerance: float  # of a rounding tie, in units of the last decimal
-    plain: bool  # every value finite and below _EXACT_LIMIT
+    A plain class with slots: a dataclass would be made (its methods generated and
+    compiled) at every import, half a millisecond of the first write of a command.
+    """
 
-    @property
-    def width(self) -> int:
-        return self.signs + self.digits + (self.decimals + 1 if self.decimals else 0)
+    __slots__ = ("decimals", "digits", "plain", "signs", "tolerance", "trim", "width")
+
+    def __init__(
+        self, *, decimals: int, trim: bool, signs: int, digits: int, tolerance: float, plain: bool
+    ) -> None:
+        self.decimals = decimals
+        self.trim = trim
+        self.signs = signs  # 1: a sign column in front
+        self.digits = digits  # columns of the whole part
+        self.tolerance = tolerance  # of a rounding tie, in units of the last decimal
+        self.plain = plain  # every value finite and below _EXACT_LIMIT
+        self.width = signs + digits + (decimals + 1 if decimals else 0)
 
 
 def _put(chars: np.ndarray, offset: int, words: np.ndarray, count: int) -> None:

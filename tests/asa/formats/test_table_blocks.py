@@ -1,0 +1,68 @@
+"""Tables made block by block (one reused buffer) give the bytes of one block."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pytest
+
+import asa.formats._common as common
+import asa.formats.livelink as livelink
+from asa.commands._outputs import RenderedOutput
+from asa.formats._common import Numbers, integer_chars, number_chars, table_bytes, write_table
+
+
+@pytest.fixture
+def rng() -> np.random.Generator:
+    return np.random.default_rng(20)
+
+
+def _fields(rng, n):
+    values = rng.normal(0.0, 3.0, n)
+    values[rng.random(n) < 0.3] = 0.0
+    column = number_chars(values, 3)
+    return [
+        b"[",
+        integer_chars(np.arange(n)),
+        b",",
+        Numbers(rng.uniform(-1, 1, n), 6),
+        b",",
+        column,
+        b"|",
+        column,  # the same column again: copied
+        b"]\n",
+    ]
+
+
+@pytest.mark.parametrize("n", [1, 7, 64, 65, 333])
+def test_blocks_of_any_size_give_the_bytes_of_one_block(monkeypatch, rng, n):
+    fields = _fields(rng, n)
+    whole = bytes(table_bytes(fields, n))
+    assert whole.count(b"\n") == n and b"\0" not in whole
+    for block_bytes in (64, 200, 1000):
+        monkeypatch.setattr(common, "_TABLE_BLOCK", block_bytes)
+        assert bytes(table_bytes(fields, n)) == whole
+        kept = RenderedOutput()
+        write_table(kept, fields, n, prefix=b"head\n")
+        assert kept.getvalue() == b"head\n" + whole
+        # Every block handed on is its own: none is changed by the blocks after it.
+        assert len({id(piece.obj) for piece in kept.pieces[1:]}) == len(kept.pieces) - 1
+
+
+def test_a_table_of_constants_only_hands_on_a_new_buffer_per_block(monkeypatch):
+    monkeypatch.setattr(common, "_TABLE_BLOCK", 8)
+    kept = RenderedOutput()
+    write_table(kept, [b"ab", b"c\n"], 10)
+    assert kept.getvalue() == b"abc\n" * 10
+    assert len({id(piece.obj) for piece in kept.pieces}) == len(kept.pieces) > 1
+
+
+def test_live_link_frames_in_several_blocks_give_the_same_take(monkeypatch, script):
+    whole = io.BytesIO()
+    livelink.write(script, whole)
+    monkeypatch.setattr(livelink, "_FRAMES_PER_BLOCK", 50)
+    monkeypatch.setattr(common, "_TABLE_BLOCK", 4096)
+    blocks = io.BytesIO()
+    livelink.write(script, blocks)
+    assert blocks.getvalue() == whole.getvalue()
