@@ -34,7 +34,6 @@ the gesture), and reports every problem of a file at once, with line numbers.
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -53,6 +52,8 @@ from huge.xmlsafe import (
     schema_problems,
     word_features,
 )
+from huge.xmltext import attribute as _attribute
+from huge.xmltext import text as _text
 
 __all__ = [
     "FORMAT_VERSION",
@@ -184,34 +185,6 @@ def write_timeline(
             f"cannot write gesture XML: {error}; remove control characters"
         ) from None
     stream.write(document.encode("utf-8"))
-
-
-# Strings libxml2 writes as they are: no markup characters, no control characters, nothing
-# lxml refuses (surrogates, U+FFFE/U+FFFF). Any other string is escaped by lxml itself.
-_PLAIN_ATTRIBUTE = re.compile(
-    "[\x20\x21\x23-\x25\x27-\x3b\x3d\x3f-\x7e\xa0-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]*"
-)
-_PLAIN_TEXT = re.compile(
-    "[\t\n\x20-\x25\x27-\x3b\x3d\x3f-\x7e\xa0-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]*"
-)
-
-
-def _attribute(value: str) -> str:
-    """``value`` as lxml writes it inside double quotes (ValueError where lxml refuses it)."""
-    if _PLAIN_ATTRIBUTE.fullmatch(value):
-        return value
-    element = etree.Element("x")
-    element.set("a", value)
-    return etree.tostring(element, encoding="unicode")[len('<x a="') : -len('"/>')]
-
-
-def _text(value: str) -> str:
-    """``value`` as lxml writes it as element text (ValueError where lxml refuses it)."""
-    if _PLAIN_TEXT.fullmatch(value):
-        return value
-    element = etree.Element("x")
-    element.text = value
-    return etree.tostring(element, encoding="unicode")[len("<x>") : -len("</x>")]
 
 
 def _document(timeline: Timeline, words: Iterable[Any] | None, text: str | None) -> str:

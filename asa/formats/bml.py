@@ -83,7 +83,6 @@ from collections.abc import Callable, Sequence
 from typing import IO, Any
 
 import numpy as np
-from lxml import etree
 
 from asa.errors import FormatError
 from asa.formats._common import (
@@ -103,10 +102,10 @@ from asa.formats._common import (
 )
 from asa.script import Script
 from asa.speech.types import TimedPhoneme
+from huge import xmltext
 from huge.errors import HugeError
 from huge.face_trajectory import saccade_duration
 from huge.gestures import CHANNELS, FACE_KINDS, KINDS, Gesture, Timeline, delta_for_peak
-from huge.xmlsafe import parse_xml
 
 __all__ = [
     "ASA_NS",
@@ -277,27 +276,23 @@ def write(script: Script, stream: IO[bytes], **options: Any) -> None:
         raise FormatError(f"unknown BML dialect {dialect!r}; known: {', '.join(DIALECTS)}")
     ref = None if opts["ref"] is None else str(opts["ref"])
     try:
-        runs = _Runs()
-        root = _tree(script, dialect, str(opts["character"]), ref, runs)
+        root = _tree(script, dialect, str(opts["character"]), ref)
     except ValueError as error:
         # lxml refuses strings XML cannot carry (control characters).
         raise FormatError(f"cannot write BML: {error}; remove control characters") from None
-    text = etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
-    stream.write(runs.fill(text))
+    pieces = [b"<?xml version='1.0' encoding='UTF-8'?>\n"]
+    root.dump(pieces, level=0, formatted=True)
+    pieces.append(b"\n")
+    stream.write(b"".join(pieces))
 
 
-def _description(script: Script, runs: _Runs, cues: list) -> etree._Element:
+def _description(script: Script, cues: list) -> _Node:
     # One child only: OpenBMLParser skips an unknown description's first element section.
-    description = etree.Element("description")
-    description.set("priority", "0")
-    description.set("type", ASA_NS)
-    timeline = etree.SubElement(description, _a("timeline"))
-    timeline.set("duration", num(script.timeline.duration, 4))
+    description = _Node("description", [("priority", "0"), ("type", ASA_NS)])
+    timeline = description.add("asa:timeline", [("duration", num(script.timeline.duration, 4))])
     for name, value in merged_meta(script).items():
-        meta = etree.SubElement(timeline, _a("meta"))
-        meta.set("name", name)
-        meta.set("value", value)
-    runs.add(timeline, [*_viseme_notes(cues), *_phoneme_notes(script, cues)])
+        timeline.add("asa:meta", [("name", name), ("value", value)])
+    timeline.run([*_viseme_notes(cues), *_phoneme_notes(script, cues)])
     return description
 
 
@@ -308,68 +303,106 @@ def _mouth_cues(script: Script):
     return viseme_cues(script.speech) if has_mouth(script.tracks) else []
 
 
-class _Runs:
-    """Long runs of elements, written as text in place of placeholders after lxml.
+class _Node:
+    """An element, written as lxml's ``tostring(..., pretty_print=True)`` writes one.
 
-    An lxml element per phoneme, word or gesture costs more than the rest of a file; a run
-    is a table of rows (:func:`table_bytes`) or the texts of elements one by one, put where
-    two placeholder elements stood, with whatever lxml wrote between them (its
-    indentation, or nothing inside mixed content) between every two elements.
+    A BML document has a few elements and long runs of them (a sync per word, a phoneme
+    note per phoneme, a behaviour per gesture); the few are these nodes, the runs tables of
+    rows (:class:`_Run`). Without lxml the writer does not import it (milliseconds of a
+    command) and builds no element per phoneme.
+
+    Parameters
+    ----------
+    tag : str
+        The name as written (``"speech"``, ``"asa:timeline"``).
+    attributes : list of (str, str)
+        Names as written and values (escaped here as lxml escapes them).
     """
 
-    def __init__(self) -> None:
-        self.runs: list[tuple[list, bool]] = []
+    __slots__ = ("attributes", "children", "tag", "tail", "text")
 
-    def add(self, parent: etree._Element, parts: list, *, mixed: bool = False) -> None:
-        """Placeholders under ``parent`` for ``parts``: tables (rows, fields) or functions of
-        the prefix giving elements' texts (None and tables without rows are skipped).
+    def __init__(self, tag: str, attributes: Sequence[tuple[str, str]] = ()) -> None:
+        self.tag = tag
+        self.attributes = "".join(f' {k}="{xmltext.attribute(v)}"' for k, v in attributes)
+        self.children: list[_Node | _Run] = []
+        self.text: str | None = None  # escaped
+        self.tail: str | None = None  # escaped
 
-        ``mixed``: the parent holds text, so lxml indents none of its children; the second
-        placeholder gets a tail to keep it so, and the tail goes again with the run.
+    def add(self, tag: str, attributes: Sequence[tuple[str, str]] = ()) -> _Node:
+        """A new child element, after the others."""
+        child = _Node(tag, attributes)
+        self.children.append(child)
+        return child
+
+    def run(self, parts: list, *, mixed: bool = False) -> None:
+        """A run of elements after the other children: ``parts`` are tables (rows, fields)
+        or functions of the prefix giving elements' texts (None and tables without rows
+        are skipped).
+
+        ``mixed``: the run stands in text (the parent's own text, and the run's rows carry
+        their texts), so the parent's children are not indented (libxml2 indents no child of
+        an element that holds text).
         """
         parts = [p for p in parts if p is not None and (callable(p) or p[0])]
-        if not parts:
+        if parts:
+            self.children.append(_Run(parts, tail="" if mixed else None))
+
+    def dump(self, out: list[bytes], *, level: int, formatted: bool) -> None:
+        """Append the element's UTF-8 text to ``out``, as libxml2 formats it at ``level``."""
+        head = f"<{self.tag}{self.attributes}"
+        if not self.children and self.text is None:
+            out.append(f"{head}/>".encode())
             return
-        number = len(self.runs)
-        etree.SubElement(parent, _a(f"asa-run-{number}-a"))
-        etree.SubElement(parent, _a(f"asa-run-{number}-b")).tail = _MIXED if mixed else None
-        self.runs.append((parts, mixed))
-
-    def fill(self, text: bytes) -> bytes:
-        """``text`` (serialized with the placeholders) with every run in its place."""
-        for number, (parts, mixed) in enumerate(self.runs):
-            first, second = b"asa-run-%d-a/>" % number, b"asa-run-%d-b/>" % number
-            at = text.index(first)
-            begin = text.rindex(b"<", 0, at)
-            prefix = text[begin + 1 : at]  # lxml's prefix of our namespace, with its colon
-            after = at + len(first)
-            at_second = text.index(second, after)
-            between = text[after : text.rindex(b"<", 0, at_second)]
-            pieces = []
-            for part in parts:
-                if callable(part):  # elements made once the prefix is known
-                    pieces += [item + between for item in part(prefix)]
-                else:
-                    n, fields = part
-                    row = [_resolved(field, prefix) for field in (*fields, between)]
-                    pieces.append(table_bytes(row, n))
-            rows = b"".join(pieces)
-            end = at_second + len(second) + (len(_MIXED) if mixed else 0)
-            text = b"".join((text[:begin], rows[: len(rows) - len(between)], text[end:]))
-        return text
+        out.append(f"{head}>{self.text or ''}".encode())
+        # libxml2 indents the children of an element only when none of them is text (an
+        # empty text counts), and nothing below an element it does not indent.
+        indented = formatted and self.text is None and all(c.tail is None for c in self.children)
+        indent = ("\n" + "  " * (level + 1)).encode("ascii") if indented else b""
+        for child in self.children:
+            if isinstance(child, _Run):
+                child.dump(out, between=indent)
+            else:
+                out.append(indent)
+                child.dump(out, level=level + 1, formatted=indented)
+            if child.tail:
+                out.append(child.tail.encode())
+        if indented and self.children:
+            out.append(("\n" + "  " * level).encode("ascii"))
+        out.append(f"</{self.tag}>".encode())
 
 
-_MIXED = "asa-run-tail"
+class _Run:
+    """Elements written as rows of a table (:func:`table_bytes`) or texts made one by one,
+    each after ``between`` (the indentation of a sibling, or nothing inside text)."""
+
+    __slots__ = ("parts", "tail")
+
+    def __init__(self, parts: list, *, tail: str | None) -> None:
+        self.parts = parts
+        self.tail = tail
+
+    def dump(self, out: list[bytes], *, between: bytes) -> None:
+        for part in self.parts:
+            if callable(part):  # elements made with our namespace's prefix
+                for item in part(_ASA):
+                    out += [between, item]
+            else:
+                n, fields = part
+                row = [between, *(_resolved(field) for field in fields)]
+                out.append(table_bytes(row, n))
 
 
-def _resolved(field, prefix: bytes):
-    """A field of a run's table once lxml's prefix of our namespace is known."""
+_ASA = b"asa:"  # the prefix of our namespace, declared on <bml>
+
+
+def _resolved(field):
+    """A field of a run's table with our namespace's prefix in place."""
     if field is _TAG:
-        return b"<" + prefix
+        return b"<" + _ASA
     if field is _PREFIX:
-        return prefix
+        return _ASA
     if callable(field):  # made with the prefix (text that holds it)
-        return field(prefix)
+        return field(_ASA)
     return field
 
 
@@ -398,15 +431,13 @@ class _Escapes:
         self.attributes: dict[str, str] = {}
 
     def attribute(self, value: str) -> str:
-        if _PLAIN.fullmatch(value):
-            return value  # nothing to escape, nothing lxml would refuse
         if value not in self.attributes:
-            self.attributes[value] = _escaped([value])[0].decode("utf-8")
+            self.attributes[value] = xmltext.attribute(value)
         return self.attributes[value]
 
     @staticmethod
     def text(value: str) -> str:
-        # libxml2 escapes these in text content (the text was checked by lxml: _check_text).
+        # libxml2 escapes these in text content (the text was checked: xmltext.check_text).
         if not value:
             return value
         return (
@@ -417,31 +448,17 @@ class _Escapes:
         )
 
 
-_PLAIN = re.compile(r"[\w.:+\- ]*", re.ASCII)
-
-
-def _check_text(text: str) -> None:
-    """ValueError where lxml refuses ``text`` as element text (control characters)."""
-    etree.Element("x").text = text
-
-
 class _Tag:
-    """Marks where a run's element name begins: lxml's prefix of our namespace goes there."""
+    """Marks where a run's element name begins: our namespace's prefix goes there."""
 
 
 _TAG = _Tag()
-_PREFIX = _Tag()  # where an attribute of our namespace begins: lxml's prefix goes there
+_PREFIX = _Tag()  # where an attribute of our namespace begins: the prefix goes there
 
 
 def _escaped(values) -> list[bytes]:
     """Attribute values as lxml writes them in a UTF-8 file (escapes and all)."""
-    out = []
-    for value in values:
-        element = etree.Element("x")
-        element.set("a", value)
-        text = etree.tostring(element, encoding="UTF-8")
-        out.append(text[len(b'<x a="') : -len(b'"/>')])
-    return out
+    return [xmltext.attribute(value).encode("utf-8") for value in values]
 
 
 def _choice(values: list[str]) -> np.ndarray:
@@ -562,19 +579,16 @@ def _smartbody_lips(script: Script, cues: list) -> list:
     return [(len(spoken), fields)]
 
 
-def _tree(
-    script: Script, dialect: str, character: str, ref: str | None, runs: _Runs
-) -> etree._Element:
+def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Node:
     bml = dialect == "bml"
-    ns = f"{{{BML_NS}}}" if bml else ""
-    nsmap = {None: BML_NS, "asa": ASA_NS} if bml else {"asa": ASA_NS}
-    root = etree.Element(f"{ns}bml", nsmap=nsmap)
-    root.set("id", "bml1")
+    declarations = [("xmlns", BML_NS)] if bml else []
+    attributes = [*declarations, ("xmlns:asa", ASA_NS), ("id", "bml1")]
     if bml:
-        root.set("characterId", character)
+        attributes.append(("characterId", character))
     if dialect == "smartbody":
         # SmartBody reads no attribute of <bml> it does not know; none are refused.
-        root.set(_a("duration"), num(script.timeline.duration, 4))
+        attributes.append(("asa:duration", num(script.timeline.duration, 4)))
+    root = _Node("bml", attributes)
     cues = _mouth_cues(script)  # once: the notes, the lips and the phonemes all ask
 
     words = script.speech.words
@@ -583,17 +597,17 @@ def _tree(
     sync_times: list[float] = []
     if words or script.speech.text or dialect != "smartbody":
         text, spans = _syncs(script)
-        speech = etree.SubElement(root, f"{ns}speech")
-        speech.set("id", "s1")
+        speech_attributes = [("id", "s1")]
         if dialect == "smartbody":
-            speech.set("type", "application/ssml+xml")
+            speech_attributes.append(("type", "application/ssml+xml"))
         if dialect == "greta":
-            speech.set("language", "english")
+            speech_attributes.append(("language", "english"))
         if ref is not None and not bml:
-            speech.set("ref", ref)
-        holder = etree.SubElement(speech, f"{ns}text") if bml else speech
-        holder.text = text[: spans[0][0]] if spans else text
-        _check_text(text)  # every piece of text below is part of it
+            speech_attributes.append(("ref", ref))
+        speech = root.add("speech", speech_attributes)
+        holder = speech.add("text") if bml else speech
+        xmltext.check_text(text)  # every piece of text below is part of it
+        holder.text = _Escapes.text(text[: spans[0][0]] if spans else text)
         marks: list = []
         tails: list[str] = []
         if words:
@@ -638,28 +652,22 @@ def _tree(
             sync_times = fixed_text(np.array(starts, dtype=float), 4).astype(float).tolist()
         # Inside text lxml indents nothing: the marks follow one another as they are.
         mixed = bool(holder.text) or any(tails) or bool(text[spans[-1][1] :] if spans else "")
-        runs.add(holder, marks, mixed=mixed)
+        holder.run(marks, mixed=mixed)
         if dialect != "smartbody":
-            description = _description(script, runs, cues)
-            if bml:
-                speech.append(description)
-            else:
-                # Greta skips a <description> inside the speech; the text around it stays.
-                holder.append(description)
+            # Greta skips a <description> inside the speech; the text around it stays.
+            speech.children.append(_description(script, cues))
 
     # Head behaviours (one table: a row per gesture), then the face's (built one by one).
     # A still head (--expressivity 0) has no behaviours.
     moving = [g for g in script.timeline.gestures if g.amplitude != 0.0]
     heads = _heads([g for g in moving if g.kind not in FACE_KINDS], dialect, sync_ids, sync_times)
-    runs.add(root, [heads, _face_behaviours(script, dialect, sync_ids, sync_times)])
+    root.run([heads, _face_behaviours(script, dialect, sync_ids, sync_times)])
 
     if dialect == "smartbody":
-        runs.add(root, _smartbody_lips(script, cues))
+        root.run(_smartbody_lips(script, cues))
         for name, value in merged_meta(script).items():
-            meta = etree.SubElement(root, _a("meta"))
-            meta.set("name", name)
-            meta.set("value", value)
-        runs.add(root, _phoneme_notes(script, cues))
+            root.add("asa:meta", [("name", name), ("value", value)])
+        root.run(_phoneme_notes(script, cues))
     return root
 
 
@@ -835,6 +843,8 @@ class _Context:
         self.source = source
 
     def fail(self, element, message: str) -> FormatError:
+        from lxml import etree
+
         tag = etree.QName(element).localname
         return FormatError(f"{self.source}:{element.sourceline}: <{tag}>: {message}")
 
@@ -857,10 +867,14 @@ class _Context:
 
 
 def _is_description(element) -> bool:
+    from lxml import etree
+
     return etree.QName(element).localname == "description"
 
 
 def _speech_marks(ctx: _Context, holder, ns: str):
+    from lxml import etree
+
     # Walk the text, noting where each sync point stands (<sync id>, <mark name> or <tm id>).
     tags = {f"{ns}sync": "id"} if ns else {"mark": "name", "tm": "id"}
     pieces = [holder.text or ""]
@@ -903,6 +917,8 @@ def _notes(ctx: _Context, root, speech, ns: str) -> tuple[dict[str, str], float 
 
 def read(data: bytes, *, source: str, fps: float = 25.0) -> Script:
     """Read BML as asa writes it (any dialect) and render its tracks at ``fps``."""
+    from huge.xmlsafe import parse_xml  # lxml: imported by reading, not by writing
+
     ctx = _Context(source)
     try:
         tree = parse_xml(data, source=source)
