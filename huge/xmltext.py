@@ -10,18 +10,40 @@ so its escapes and its refusals (control characters: ``ValueError``) stay exactl
 
 from __future__ import annotations
 
-import re
-
 __all__ = ["attribute", "check_text", "text"]
 
-# Characters libxml2 writes as they are in a UTF-8 document, in an attribute value between
-# double quotes and in element text; none of them is one lxml refuses (no control
-# character, surrogate, U+FFFE or U+FFFF).
-_WIDE = "\\xa0-\\ud7ff\\ue000-\\ufffd\\U00010000-\\U0010ffff"
-_PLAIN_ATTRIBUTE = re.compile(f"[\\x20\\x21\\x23-\\x25\\x27-\\x3b\\x3d\\x3f-\\x7e{_WIDE}]*")
-_PLAIN_TEXT = re.compile(f"[\\t\\n\\x20-\\x25\\x27-\\x3b\\x3d\\x3f-\\x7e{_WIDE}]*")
-# Text lxml accepts as it is, markup characters included (they are escaped, not refused).
-_ACCEPTED_TEXT = re.compile(f"[\\t\\n\\r\\x20-\\x7e{_WIDE}]*")
+
+# A string with nothing to escape: printable (no control character, surrogate, format or
+# unassigned character: str.isprintable) and no markup character. Checked with str
+# methods, not a regular expression: compiling one over the Unicode ranges costs
+# milliseconds at import. A string these checks do not clear goes to lxml, so a character
+# they are strict about costs time, never a wrong byte.
+def _plain_attribute(value: str) -> bool:
+    if value.isalnum():  # letters and digits of any script: the common word
+        return True
+    return (
+        value.isprintable()
+        and '"' not in value
+        and "&" not in value
+        and "<" not in value
+        and ">" not in value
+    )
+
+
+def _without_white(value: str, white: str) -> str:
+    for character in white:
+        if character in value:
+            value = value.replace(character, "")
+    return value
+
+
+def _plain_text(value: str) -> bool:
+    return (
+        _without_white(value, "\n\t").isprintable()
+        and "&" not in value
+        and "<" not in value
+        and ">" not in value
+    )
 
 
 def attribute(value: str) -> str:
@@ -32,7 +54,7 @@ def attribute(value: str) -> str:
     ValueError
         lxml refuses the string (control characters, NUL bytes), with lxml's message.
     """
-    if _PLAIN_ATTRIBUTE.fullmatch(value):
+    if _plain_attribute(value):
         return value
     from lxml import etree
 
@@ -49,7 +71,7 @@ def text(value: str) -> str:
     ValueError
         As :func:`attribute`.
     """
-    if _PLAIN_TEXT.fullmatch(value):
+    if _plain_text(value):
         return value
     from lxml import etree
 
@@ -60,7 +82,7 @@ def text(value: str) -> str:
 
 def check_text(value: str) -> None:
     """Raise ValueError (lxml's) where lxml would refuse ``value`` as element text."""
-    if _ACCEPTED_TEXT.fullmatch(value):
+    if _without_white(value, "\n\t\r").isprintable():
         return
     from lxml import etree
 

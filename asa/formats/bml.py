@@ -78,6 +78,7 @@ from __future__ import annotations
 
 import bisect
 import dataclasses
+import functools
 import re
 from collections.abc import Callable, Sequence
 from typing import IO, Any
@@ -832,10 +833,14 @@ def _face_behaviours(
 
 # ----------------------------------------------------------------------------- reading
 
-_REF = re.compile(
-    r"^\s*(?:(?P<behaviour>[A-Za-z_][\w.]*):(?P<sync>[A-Za-z_][\w.]*)"
-    r"\s*(?P<offset>[+-]\s*\d+(?:\.\d*)?)?|(?P<time>\d+(?:\.\d*)?))\s*$"
-)
+
+@functools.cache
+def _reference_pattern() -> re.Pattern:
+    """``behaviour:sync+offset`` or seconds (compiled when a file is first read)."""
+    return re.compile(
+        r"^\s*(?:(?P<behaviour>[A-Za-z_][\w.]*):(?P<sync>[A-Za-z_][\w.]*)"
+        r"\s*(?P<offset>[+-]\s*\d+(?:\.\d*)?)?|(?P<time>\d+(?:\.\d*)?))\s*$"
+    )
 
 
 class _Context:
@@ -997,7 +1002,7 @@ def _resolve(ctx: _Context, head, point: str, times: dict[str, float]) -> float 
     raw = head.get(point)
     if raw is None:
         return None
-    match = _REF.match(raw)
+    match = _reference_pattern().match(raw)
     if match is None:
         raise ctx.fail(head, f"{point}={raw!r} is neither seconds nor a behaviour:sync reference")
     if match["time"] is not None:
