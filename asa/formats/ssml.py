@@ -18,17 +18,15 @@ from __future__ import annotations
 
 from typing import IO, Any
 
-from lxml import etree
-
 from asa.errors import FormatError
 from asa.formats._common import check_options, locate, spans_fit
 from asa.script import Script
+from huge import xmltext
 
 __all__ = ["SSML_NS", "write"]
 
 #: The SSML namespace.
 SSML_NS = "http://www.w3.org/2001/10/synthesis"
-_XML_LANG = "{http://www.w3.org/XML/1998/namespace}lang"
 
 
 def _spans(script: Script) -> tuple[str, list[tuple[int, int]]]:
@@ -53,15 +51,20 @@ def write(script: Script, stream: IO[bytes], **options: Any) -> None:
     """
     opts = check_options("ssml", options, {"lang": "en-US"})
     text, spans = _spans(script)
-    root = etree.Element(f"{{{SSML_NS}}}speak", nsmap={None: SSML_NS})
-    root.set("version", "1.1")
+    # What lxml writes for the element tree (huge.xmltext: its escapes and refusals) without
+    # an element per word, and without importing lxml.
     try:
-        root.set(_XML_LANG, str(opts["lang"]))
-        root.text = text[: spans[0][0]] if spans else text
+        pieces = [
+            "<?xml version='1.0' encoding='UTF-8'?>\n",
+            f'<speak xmlns="{SSML_NS}" version="1.1" xml:lang="',
+            xmltext.attribute(str(opts["lang"])),
+            '">',
+            xmltext.text(text[: spans[0][0]] if spans else text),
+        ]
         for i, (start, _) in enumerate(spans):
-            mark = etree.SubElement(root, f"{{{SSML_NS}}}mark")
-            mark.set("name", f"w{i}")
-            mark.tail = text[start : spans[i + 1][0] if i + 1 < len(spans) else len(text)]
+            tail = text[start : spans[i + 1][0] if i + 1 < len(spans) else len(text)]
+            pieces += [f'<mark name="w{i}"/>', xmltext.text(tail)]
     except ValueError as error:
         raise FormatError(f"cannot write SSML: {error}; remove control characters") from None
-    stream.write(etree.tostring(root, xml_declaration=True, encoding="UTF-8") + b"\n")
+    pieces.append("</speak>\n")
+    stream.write("".join(pieces).encode("utf-8"))
