@@ -37,23 +37,15 @@ import math
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import IO, Any
-
-from lxml import etree
+from typing import IO, TYPE_CHECKING, Any
 
 from huge.errors import ParameterError
 from huge.gestures import KINDS, Gesture, Timeline, delta_for_peak
-from huge.xmlsafe import (
-    element_place,
-    load_schema,
-    number_attribute,
-    parse_xml,
-    raise_problems,
-    schema_problems,
-    word_features,
-)
 from huge.xmltext import attribute as _attribute
 from huge.xmltext import text as _text
+
+if TYPE_CHECKING:
+    from lxml import etree
 
 __all__ = [
     "FORMAT_VERSION",
@@ -267,6 +259,8 @@ def _integer(element: etree._Element, name: str) -> int | None:
 
 
 def _check_gesture(element: etree._Element, problems: list[str]) -> Gesture | None:
+    from huge.xmlsafe import element_place, number_attribute
+
     where = element_place(element)
     kind_name = element.get("type")
     direction = element.get("direction")
@@ -352,6 +346,8 @@ def _check_gesture(element: etree._Element, problems: list[str]) -> Gesture | No
 
 
 def _check_word(element: etree._Element, problems: list[str]) -> XmlWord | None:
+    from huge.xmlsafe import element_place, number_attribute, word_features
+
     where = element_place(element)
     start = number_attribute(element, "start")
     end = number_attribute(element, "end")
@@ -414,6 +410,16 @@ def read_document(data: bytes, *, source: str) -> GestureDocument:
         The message lists every problem of the file (``line N <element>: ...``), separated by
         ``"; "``; the exception's ``problems`` attribute holds them as a tuple.
     """
+    # lxml is imported by reading, not by writing (huge.xmltext).
+    from huge.xmlsafe import (
+        element_place,
+        load_schema,
+        number_attribute,
+        parse_xml,
+        raise_problems,
+        schema_problems,
+    )
+
     tree = parse_xml(data, source=source)
     root = tree.getroot()
     problems = schema_problems(load_schema(SCHEMA_PATH), tree)

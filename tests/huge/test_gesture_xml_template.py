@@ -140,3 +140,19 @@ def test_many_random_words_match(rng):
     ]
     timeline = Timeline(gestures=(), duration=11.0)
     assert _written(timeline, words, "text") == _reference(timeline, words, "text")
+
+
+def test_writing_imports_no_lxml():
+    import subprocess
+    import sys
+
+    code = (
+        "import io, sys\n"
+        "from huge.gesture_xml import write_timeline\n"
+        "from huge.gestures import Gesture, Timeline\n"
+        "nod = Gesture('nod', 'up-down', start=0.1, duration=0.5, amplitude=2.0, delta=0.0)\n"
+        "write_timeline(Timeline(gestures=(nod,), duration=1.0), io.BytesIO(), text='a & b')\n"
+        "print('lxml' in sys.modules)"
+    )
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert run.stdout.strip() == "False"
