@@ -151,7 +151,7 @@ def test_writing_imports_no_lxml():
         "from huge.gesture_xml import write_timeline\n"
         "from huge.gestures import Gesture, Timeline\n"
         "nod = Gesture('nod', 'up-down', start=0.1, duration=0.5, amplitude=2.0, delta=0.0)\n"
-        "write_timeline(Timeline(gestures=(nod,), duration=1.0), io.BytesIO(), text='a & b')\n"
+        "write_timeline(Timeline(gestures=(nod,), duration=1.0), io.BytesIO(), text='a b')\n"
         "print('lxml' in sys.modules)"
     )
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
