@@ -4,30 +4,14 @@ A writer that builds an lxml element per word, phoneme or gesture pays more for 
 elements than for the rest of its file, and a writer that uses lxml at all pays for importing
 it (milliseconds of a command). These helpers give the text lxml would write for an
 attribute value or element text in a UTF-8 document; a string with nothing to escape (the
-common case) is returned as it is, without lxml, and only any other string is handed to lxml,
-so its escapes and its refusals (control characters: ``ValueError``) stay exactly lxml's.
+common case) or only markup characters to escape is escaped here, without lxml; any other
+string is handed to lxml, so the escapes and refusals (control characters: ``ValueError``)
+of those stay exactly lxml's.
 """
 
 from __future__ import annotations
 
 __all__ = ["attribute", "check_text", "text"]
-
-
-# A string with nothing to escape: printable (no control character, surrogate, format or
-# unassigned character: str.isprintable) and no markup character. Checked with str
-# methods, not a regular expression: compiling one over the Unicode ranges costs
-# milliseconds at import. A string these checks do not clear goes to lxml, so a character
-# they are strict about costs time, never a wrong byte.
-def _plain_attribute(value: str) -> bool:
-    if value.isalnum():  # letters and digits of any script: the common word
-        return True
-    return (
-        value.isprintable()
-        and '"' not in value
-        and "&" not in value
-        and "<" not in value
-        and ">" not in value
-    )
 
 
 def _without_white(value: str, white: str) -> str:
@@ -37,13 +21,33 @@ def _without_white(value: str, white: str) -> str:
     return value
 
 
-def _plain_text(value: str) -> bool:
-    return (
-        _without_white(value, "\n\t").isprintable()
-        and "&" not in value
-        and "<" not in value
-        and ">" not in value
-    )
+def _writable(value: str) -> bool:
+    """True for a string libxml2 writes with its markup escapes only.
+
+    Printable but for tabs and line ends (str.isprintable: no control character,
+    surrogate, format or unassigned character). Checked with str methods, not a regular
+    expression: compiling one over the Unicode ranges costs milliseconds at import. A
+    string this does not clear goes to lxml, so a character it is strict about costs time,
+    never a wrong byte.
+    """
+    return _without_white(value, "\t\n\r").isprintable()
+
+
+# libxml2's escapes (xmlEscapeEntities, xmlAttrSerializeTxtContent) in a UTF-8 document.
+_TEXT_ESCAPES = (("&", "&amp;"), ("<", "&lt;"), (">", "&gt;"), ("\r", "&#13;"))
+_ATTRIBUTE_ESCAPES = (
+    *_TEXT_ESCAPES,
+    ('"', "&quot;"),
+    ("\n", "&#10;"),
+    ("\t", "&#9;"),
+)
+
+
+def _escaped(value: str, escapes: tuple[tuple[str, str], ...]) -> str:
+    for character, escape in escapes:
+        if character in value:
+            value = value.replace(character, escape)
+    return value
 
 
 def attribute(value: str) -> str:
@@ -54,8 +58,10 @@ def attribute(value: str) -> str:
     ValueError
         lxml refuses the string (control characters, NUL bytes), with lxml's message.
     """
-    if _plain_attribute(value):
+    if value.isalnum():  # letters and digits of any script: the common word
         return value
+    if _writable(value):
+        return _escaped(value, _ATTRIBUTE_ESCAPES)
     from lxml import etree
 
     element = etree.Element("x")
@@ -71,8 +77,8 @@ def text(value: str) -> str:
     ValueError
         As :func:`attribute`.
     """
-    if _plain_text(value):
-        return value
+    if _writable(value):
+        return _escaped(value, _TEXT_ESCAPES)
     from lxml import etree
 
     element = etree.Element("x")
@@ -82,7 +88,7 @@ def text(value: str) -> str:
 
 def check_text(value: str) -> None:
     """Raise ValueError (lxml's) where lxml would refuse ``value`` as element text."""
-    if _without_white(value, "\n\t\r").isprintable():
+    if _writable(value):
         return
     from lxml import etree
 
