@@ -29,6 +29,7 @@ __all__ = [
     "num",
     "number_chars",
     "number_columns",
+    "optional_integers",
     "ragged_chars",
     "resample",
     "same_room",
@@ -470,6 +471,24 @@ def integer_chars(values: np.ndarray, *, digits: int = 1) -> np.ndarray:
             padded[padded == _NUL] = ord("0")
             out[:, signs:] = body
     return chars
+
+
+def optional_integers(values: Sequence[int | None]) -> tuple[np.ndarray, np.ndarray]:
+    """Integers that may be None (a phoneme's word, its stress) as an array and a mask.
+
+    Returns
+    -------
+    (ndarray of int64, ndarray of bool), shape (n,) each
+        The values with 0 where one is None, and where one is None.
+    """
+    # Through float64 (None becomes NaN in one C conversion, not a Python loop per value);
+    # exact for every integer below 2**53, and any larger one takes the loop.
+    numbers = np.array(values, dtype=float)
+    missing = np.isnan(numbers)
+    if np.abs(np.where(missing, 0.0, numbers)).max(initial=0.0) < 2.0**53:
+        return np.where(missing, 0.0, numbers).astype(np.int64), missing
+    exact = np.array([0 if v is None else int(v) for v in values], dtype=np.int64)
+    return exact, missing
 
 
 def integer_columns(columns: Sequence[np.ndarray]) -> list[np.ndarray]:

@@ -95,6 +95,7 @@ from asa.formats._common import (
     locate,
     merged_meta,
     num,
+    optional_integers,
     ragged_chars,
     script_from_parts,
     spans_fit,
@@ -471,10 +472,9 @@ def _choice(values: list[str]) -> np.ndarray:
 
 def _optional(name: str, values: Sequence[int | None]) -> np.ndarray:
     """`` name="value"`` where a value is given, nothing (NULs) where it is None."""
-    absent = _NO_VALUE  # no word index or stress is this
-    numbers = np.array([absent if v is None else v for v in values], dtype=np.int64)
-    present = numbers != absent
-    digits = integer_chars(np.where(present, numbers, 0))
+    numbers, missing = optional_integers(values)
+    present = ~missing
+    digits = integer_chars(numbers)
     opening = f' {name}="'.encode("ascii")
     width = len(opening) + digits.shape[1] + 1
     out = np.empty((len(values), width), dtype=np.uint8)
@@ -483,9 +483,6 @@ def _optional(name: str, values: Sequence[int | None]) -> np.ndarray:
     out[:, -1] = ord('"')
     out[~present] = 0
     return out
-
-
-_NO_VALUE = np.iinfo(np.int64).min
 
 
 def _viseme_notes(cues: list) -> list:

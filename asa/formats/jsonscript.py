@@ -57,6 +57,7 @@ from asa.formats._common import (
     choice_chars,
     integer_chars,
     merged_meta,
+    optional_integers,
     same_room,
     script_from_parts,
     strings_chars,
@@ -112,19 +113,14 @@ def _integers(values: Sequence[int | None]) -> np.ndarray:
     """json's text of every integer, ``null`` for None, as padded rows."""
     if None not in values:
         return integer_chars(np.array(values, dtype=np.int64))
-    absent = _NO_INTEGER  # no word index or stress is this
-    numbers = np.array([absent if v is None else int(v) for v in values], dtype=np.int64)
-    missing = numbers == absent
-    chars = integer_chars(np.where(missing, 0, numbers))
+    numbers, missing = optional_integers(values)
+    chars = integer_chars(numbers)
     width = max(chars.shape[1], 4)
     out = np.zeros((len(values), width), dtype=np.uint8)
     out[:, width - chars.shape[1] :] = chars
     out[missing] = 0
     out[missing, width - 4 :] = np.frombuffer(b"null", dtype=np.uint8)
     return out
-
-
-_NO_INTEGER = np.iinfo(np.int64).min
 
 
 _Text = list  # pieces of text (bytes or read-only views), written one after the other

@@ -66,3 +66,16 @@ def test_live_link_frames_in_several_blocks_give_the_same_take(monkeypatch, scri
     blocks = io.BytesIO()
     livelink.write(script, blocks)
     assert blocks.getvalue() == whole.getvalue()
+
+
+def test_optional_integers_mark_none_and_keep_every_integer_exact():
+    from asa.formats._common import optional_integers
+
+    numbers, missing = optional_integers([3, None, 0, None, 12])
+    assert numbers.tolist() == [3, 0, 0, 0, 12]
+    assert missing.tolist() == [False, True, False, True, False]
+    big = 2**60 + 1  # beyond float64's exact integers: the slow path keeps it
+    numbers, missing = optional_integers([big, None])
+    assert numbers.tolist() == [big, 0] and missing.tolist() == [False, True]
+    numbers, missing = optional_integers([])
+    assert numbers.size == 0 and missing.size == 0
