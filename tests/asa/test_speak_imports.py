@@ -14,8 +14,9 @@ import sys
 
 import pytest
 
-#: Third-party (and our own) top-level packages a speak to BML, JSON and WAV may import.
-SPEAK_PACKAGES = {"asa", "huge", "numpy", "lxml", "espeakng_loader", "punkt"}
+#: Third-party (and our own) top-level packages a speak to BML, JSON and WAV may import
+#: (no lxml: the BML writer fills templates, huge.xmltext).
+SPEAK_PACKAGES = {"asa", "huge", "numpy", "espeakng_loader", "punkt"}
 #: Heavy standard-library packages the speak path must not load.
 HEAVY_STDLIB = {"unittest", "pydoc", "asyncio", "multiprocessing", "sqlite3", "email", "http"}
 #: Libraries that only other commands (train, evaluate, batch, plot, serve, tests) use.
