@@ -280,7 +280,8 @@ def write(script: Script, stream: IO[bytes], **options: Any) -> None:
     try:
         root = _tree(script, dialect, str(opts["character"]), ref)
     except ValueError as error:
-        # lxml refuses strings XML cannot carry (control characters).
+        # Strings XML cannot carry (control characters), refused as lxml refuses them
+        # (huge.xmltext hands every string it does not clear to lxml).
         raise FormatError(f"cannot write BML: {error}; remove control characters") from None
     pieces = [b"<?xml version='1.0' encoding='UTF-8'?>\n"]
     root.dump(pieces, level=0, formatted=True)
@@ -742,8 +743,8 @@ def _face_behaviours(
 ) -> Callable[[bytes], list[bytes]] | None:
     """The face gestures after the head behaviours (none without a face: same bytes).
 
-    Returns what makes their elements' texts once lxml's prefix of our namespace is known
-    (a part of a run): numbers and sync references made at once, an element a string.
+    Returns what makes their elements' texts given the prefix of our namespace (a part of a
+    run): numbers and sync references made at once, an element a string.
     """
     gestures = [g for g in script.timeline.gestures if g.kind in FACE_KINDS and g.amplitude]
     if not gestures:
