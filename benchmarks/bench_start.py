@@ -15,8 +15,13 @@ editable install under ``PYTHONDONTWRITEBYTECODE`` would otherwise repeat on eve
 3. ``asa --help``, median seconds (target <= 0.15 s).
 4. ``asa speak -f <text> -o x.bml`` (espeak backend): peak RSS (target <= 120 MB).
 5. In process: every writer on the spoken text against the synthesis of that text by the
-   espeak backend (best of ``--repeat``): each writer's share (target <= 2%) and all of them
-   together (target <= 15%).
+   espeak backend: each writer's share (target <= 2%) and all of them together (target <=
+   15%). A writer is timed as the commands run it (``asa.commands._outputs.render_output``
+   into a ``RenderedOutput``, with the options the default settings give), best of
+   ``--repeat``; beside it its first write right after the ``speak`` (every writer warmed on
+   another script before, so that nothing of this text is cached but what ``speak`` left)
+   and, for comparison with figures measured before, the best of ``--repeat`` into an
+   ``io.BytesIO``, which no command writes into any more.
 6. In process: the ``estimate`` backend against the ``espeak`` backend on the same text,
    best of ``--repeat`` each (target <= 0.2).
 
@@ -153,9 +158,11 @@ def _best(action, repeat: int) -> float:
 
 
 def bench_in_process(text: str, repeat: int) -> None:
+    from asa.commands._outputs import Output, render_output
     from asa.errors import AsaError
     from asa.formats import FORMATS
     from asa.pipeline import speak
+    from asa.settings import Settings
     from asa.speech import synthesize
 
     try:
@@ -170,31 +177,59 @@ def bench_in_process(text: str, repeat: int) -> None:
             f"in process: espeak backend unavailable ({error}); writer and estimate ratios skipped"
         )
         return
+    settings = Settings()
+    outputs = [
+        Output(f"x{fmt.extensions[0]}", name, settings.writer_options(name))
+        for name, fmt in FORMATS.items()
+    ]
+    # Every writer's module imported and warmed on another script first: the first write
+    # below is then a command's first write after its speak, with nothing of this text cached.
+    warm = speak(text, backend="espeak", seed=1)
+    for output in outputs:
+        render_output(warm, output)
     script = speak(text, backend="espeak", seed=0)
+    first = {
+        output.format: _best(lambda o=output: render_output(script, o), 1) for output in outputs
+    }
     print(
         f"in process: espeak synthesis of {len(script.speech.words)} words "
         f"({script.speech.duration:.1f} s of speech): {espeak * 1e3:.1f} ms in one process, "
         f"{wall * 1e3:.1f} ms wall time in two (best of {repeat}); shares are of the first"
     )
-    total, worst = 0.0, ("", 0.0)
-    print(f"  {'writer':<10} {'ms':>8} {'% of synthesis':>15}")
-    for name, fmt in FORMATS.items():
-
-        def write(writer=fmt.writer) -> None:
-            writer(script, io.BytesIO())
-
-        seconds = _best(write, repeat)
+    print(
+        "  each writer as the commands write (render_output into RenderedOutput): its first "
+        f"write after the speak, best of {repeat}; into an io.BytesIO, best of {repeat}, "
+        "for comparison with earlier figures"
+    )
+    total = total_first = total_bytesio = 0.0
+    worst = ("", 0.0)
+    print(
+        f"  {'writer':<10} {'first ms':>9} {'best ms':>8} {'% of synthesis':>15} {'BytesIO ms':>11}"
+    )
+    for output in outputs:
+        writer = FORMATS[output.format].writer
+        seconds = _best(lambda o=output: render_output(script, o), repeat)
+        in_bytesio = _best(lambda w=writer, o=output: w(script, io.BytesIO(), **o.options), repeat)
         total += seconds
+        total_first += first[output.format]
+        total_bytesio += in_bytesio
         share = seconds / espeak
-        worst = max(worst, (name, share), key=lambda item: item[1])
+        worst = max(worst, (output.format, share), key=lambda item: item[1])
         flag = "" if share <= TARGET_WRITER_SHARE else "  ABOVE TARGET"
-        print(f"  {name:<10} {seconds * 1e3:8.2f} {share * 100:14.1f}%{flag}")
+        print(
+            f"  {output.format:<10} {first[output.format] * 1e3:9.2f} {seconds * 1e3:8.2f} "
+            f"{share * 100:14.1f}% {in_bytesio * 1e3:11.2f}{flag}"
+        )
     share = total / espeak
     print(
         f"  all writers: {total * 1e3:.1f} ms = {share * 100:.1f}% of synthesis "
         f"(target <= {TARGET_ALL_WRITERS_SHARE * 100:.0f}%) "
         f"{_verdict(share <= TARGET_ALL_WRITERS_SHARE)}; largest single writer: {worst[0]} "
         f"{worst[1] * 100:.1f}% (target <= {TARGET_WRITER_SHARE * 100:.0f}% each)"
+    )
+    print(
+        f"  first writes: {total_first * 1e3:.1f} ms = {total_first / espeak * 100:.1f}%; "
+        f"into io.BytesIO: {total_bytesio * 1e3:.1f} ms = {total_bytesio / espeak * 100:.1f}%"
     )
     print(
         f"  against the two-process wall time: all writers {total / wall * 100:.1f}%, "
