@@ -300,10 +300,11 @@ def _description(script: Script, cues: list) -> _Node:
 
 
 def _mouth_cues(script: Script):
-    """The viseme cues of a script whose tracks carry a mouth, else none."""
-    from asa.lipsync import has_mouth, viseme_cues
+    """The viseme cues (a :class:`asa.lipsync.CueTable`) of a script whose tracks carry a
+    mouth, else none."""
+    from asa.lipsync import has_mouth, viseme_table
 
-    return viseme_cues(script.speech) if has_mouth(script.tracks) else []
+    return viseme_table(script.speech) if has_mouth(script.tracks) else []
 
 
 class _Node:
@@ -493,11 +494,11 @@ def _viseme_notes(cues: list) -> list:
     fields = [
         _TAG,
         b'viseme value="',
-        _choice([cue.value for cue in cues]),
+        _choice(cues.values),
         b'" start="',
-        Numbers([cue.start for cue in cues], 4),
+        Numbers(cues.starts, 4),
         b'" end="',
-        Numbers([cue.end for cue in cues], 4),
+        Numbers(cues.ends, 4),
         b'"/>',
     ]
     return [(len(cues), fields)]
@@ -554,17 +555,20 @@ def _read_phonemes(ctx: _Context, root) -> tuple[TimedPhoneme, ...]:
 
 def _smartbody_lips(script: Script, cues: list) -> list:
     """SmartBody's ``<lips>`` per viseme cue that is not silence (a run's table)."""
-    spoken = [cue for cue in cues if SMARTBODY_VISEMES[cue.value] is not None]
-    if not spoken:
+    if not cues:
+        return []
+    poses = [SMARTBODY_VISEMES[value] for value in cues.values]
+    spoken = np.array([pose is not None for pose in poses], dtype=bool)
+    if not spoken.any():
         return []
     # From the times as written, so a file read back (its phonemes rounded) writes the
     # same bytes.
-    start = np.array([float(v) for v in fixed_text([c.start for c in spoken], 4).tolist()])
-    end = np.array([float(v) for v in fixed_text([c.end for c in spoken], 4).tolist()])
+    start = fixed_text(cues.starts[spoken], 4).astype(float)
+    end = fixed_text(cues.ends[spoken], 4).astype(float)
     quarter = (end - start) / 4
     fields = [
         b'<lips viseme="',
-        _choice([SMARTBODY_VISEMES[cue.value] for cue in spoken]),
+        _choice([pose for pose in poses if pose is not None]),
         b'" articulation="1.0" start="',
         Numbers(start, 4),
         b'" ready="',
@@ -575,7 +579,7 @@ def _smartbody_lips(script: Script, cues: list) -> list:
         Numbers(end, 4),
         b'"/>',
     ]
-    return [(len(spoken), fields)]
+    return [(len(start), fields)]
 
 
 def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Node:

@@ -30,9 +30,11 @@ from __future__ import annotations
 import json
 from typing import IO, Any
 
+import numpy as np
+
 from asa.errors import FormatError
 from asa.formats._common import check_options
-from asa.lipsync import Cue, rhubarb_cues
+from asa.lipsync import Cue, rhubarb_table
 from asa.lipsync.tables import RHUBARB_SHAPES
 from asa.script import Script
 
@@ -64,18 +66,25 @@ def write(script: Script, stream: IO[bytes], **options: Any) -> None:
             "text with espeak or estimate, or give --timing a TextGrid with a phones tier"
         )
     # Whole centiseconds: a boundary rounds once, and both cues beside it share it.
-    rows: list[tuple[int, int, str]] = []
-    for cue in rhubarb_cues(speech):
-        start, end = _cs(cue.start), _cs(cue.end)
-        if rows and rows[-1][2] == cue.value:
-            rows[-1] = (rows[-1][0], end, cue.value)
-        elif end > start:
-            rows.append((start, end, cue.value))
-    duration = _cs(max(speech.duration, rows[-1][1] / 100 if rows else 0.0))
-    lines = [
-        f'    {{ "start": {a / 100:.2f}, "end": {b / 100:.2f}, "value": "{v}" }}'
-        for a, b, v in rows
-    ]
+    # A cue that rounds to nothing is dropped; neighbours of one shape are then joined
+    # (cues are consecutive: a dropped cue's rounded start is its neighbours' boundary).
+    cues = rhubarb_table(speech)
+    starts = np.rint(cues.starts * 100).astype(np.int64)
+    ends = np.rint(cues.ends * 100).astype(np.int64)
+    kept = np.flatnonzero(ends > starts)
+    values = [cues.values[i] for i in kept.tolist()]
+    firsts = [i for i in range(len(values)) if i == 0 or values[i] != values[i - 1]]
+    lasts = [i - 1 for i in firsts[1:]] + ([len(values) - 1] if values else [])
+    rows = list(
+        zip(
+            (starts[kept[firsts]] / 100).tolist(),
+            (ends[kept[lasts]] / 100).tolist(),
+            [values[i] for i in firsts],
+            strict=True,
+        )
+    )
+    duration = _cs(max(speech.duration, rows[-1][1] if rows else 0.0))
+    lines = [f'    {{ "start": {a:.2f}, "end": {b:.2f}, "value": "{v}" }}' for a, b, v in rows]
     sound = json.dumps("" if opts["ref"] is None else str(opts["ref"]), ensure_ascii=False)
     text = (
         "{\n"

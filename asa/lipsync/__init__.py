@@ -19,8 +19,8 @@ writes it when the tracks hold it.
 from __future__ import annotations
 
 from asa.lipsync.coarticulation import MOUTH_CHANNELS, VISEME_CHANNELS, mouth_frames
-from asa.lipsync.cues import MIN_DURATION, Cue, cue_timeline
-from asa.lipsync.phones import Phone, spoken_phones, symbol_set
+from asa.lipsync.cues import MIN_DURATION, Cue, CueTable, cue_table
+from asa.lipsync.phones import Phone, same_key, speech_key, spoken_phones, symbol_set
 from asa.lipsync.tables import ARTICULATION, VISEMES
 
 __all__ = [
@@ -29,13 +29,16 @@ __all__ = [
     "VISEMES",
     "VISEME_CHANNELS",
     "Cue",
+    "CueTable",
     "Phone",
     "has_mouth",
     "mouth_channels",
     "rhubarb_cues",
+    "rhubarb_table",
     "spoken_phones",
     "symbol_set",
     "viseme_cues",
+    "viseme_table",
     "with_mouth",
 ]
 
@@ -55,14 +58,7 @@ def viseme_cues(speech, *, min_duration: float = MIN_DURATION) -> list[Cue]:
     list of Cue
         Consecutive from 0 to the speech's duration; empty without phonemes.
     """
-    if not speech.phonemes:
-        return []
-    return cue_timeline(
-        spoken_phones(speech),
-        lambda phone: ARTICULATION[phone].viseme,
-        closure="PP",
-        min_duration=min_duration,
-    )
+    return viseme_table(speech, min_duration=min_duration).cues()
 
 
 def rhubarb_cues(speech, *, min_duration: float = MIN_DURATION) -> list[Cue]:
@@ -70,14 +66,41 @@ def rhubarb_cues(speech, *, min_duration: float = MIN_DURATION) -> list[Cue]:
 
     Parameters and result as in :func:`viseme_cues`.
     """
+    return rhubarb_table(speech, min_duration=min_duration).cues()
+
+
+def viseme_table(speech, *, min_duration: float = MIN_DURATION) -> CueTable:
+    """:func:`viseme_cues` as columns (what the writers read; no :class:`Cue` per cue)."""
+    return _table(speech, "viseme", "PP", min_duration)
+
+
+def rhubarb_table(speech, *, min_duration: float = MIN_DURATION) -> CueTable:
+    """:func:`rhubarb_cues` as columns (what the writers read; no :class:`Cue` per cue)."""
+    return _table(speech, "rhubarb", "A", min_duration)
+
+
+# The cue tables of the speech last asked about: the BML dialects and Rhubarb of one
+# script share them (keyed as spoken_phones' cache).
+_TABLES: dict = {}
+
+
+def _table(speech, shape: str, closure: str, min_duration: float) -> CueTable:
     if not speech.phonemes:
-        return []
-    return cue_timeline(
-        spoken_phones(speech),
-        lambda phone: ARTICULATION[phone].rhubarb,
-        closure="A",
-        min_duration=min_duration,
-    )
+        return cue_table([], str, closure=closure)
+    key = speech_key(speech)
+    if not same_key(_TABLES.get("key"), key):
+        _TABLES.clear()
+        _TABLES["key"] = key
+    table = _TABLES.get((shape, min_duration))
+    if table is None:
+        table = cue_table(
+            spoken_phones(speech),
+            lambda phone: getattr(ARTICULATION[phone], shape),
+            closure=closure,
+            min_duration=min_duration,
+        )
+        _TABLES[(shape, min_duration)] = table
+    return table
 
 
 def mouth_channels(speech, *, fps: float, n_frames: int) -> dict:

@@ -13,9 +13,11 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
+import numpy as np
+
 from asa.lipsync.phones import Phone
 
-__all__ = ["MIN_DURATION", "Cue", "cue_timeline"]
+__all__ = ["MIN_DURATION", "Cue", "CueTable", "cue_table", "cue_timeline"]
 
 #: One frame at 25 fps, seconds: the shortest shape a cue timeline holds.
 MIN_DURATION = 0.04
@@ -43,14 +45,102 @@ class Cue:
         return self.end - self.start
 
 
-def _merged(cues: list[list]) -> list[list]:
-    out: list[list] = []
-    for cue in cues:
-        if out and out[-1][0] == cue[0]:
-            out[-1][2] = cue[2]
+class CueTable:
+    """A cue timeline as columns: what the writers read, without a :class:`Cue` per cue.
+
+    Attributes
+    ----------
+    values : tuple of str
+        The shape of each cue.
+    starts, ends : ndarray of float64, read-only
+        Seconds from the start of the speech.
+    """
+
+    __slots__ = ("ends", "starts", "values")
+
+    def __init__(self, values: Sequence[str], starts: np.ndarray, ends: np.ndarray) -> None:
+        # Read-only: one speech's table is shared by every writer that asks for it.
+        self.values = tuple(values)
+        self.starts = np.array(starts, dtype=np.float64)
+        self.ends = np.array(ends, dtype=np.float64)
+        self.starts.setflags(write=False)
+        self.ends.setflags(write=False)
+
+    def __len__(self) -> int:
+        return len(self.values)
+
+    def cues(self) -> list[Cue]:
+        """The table as a list of :class:`Cue`."""
+        return list(map(Cue, self.values, self.starts.tolist(), self.ends.tolist()))
+
+
+def _runs(codes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """First and last index of every run of equal neighbours in ``codes``."""
+    firsts = np.flatnonzero(np.concatenate(([True], codes[1:] != codes[:-1])))
+    lasts = np.concatenate((firsts[1:] - 1, [len(codes) - 1]))
+    return firsts, lasts
+
+
+def cue_table(
+    phones: Sequence[Phone],
+    shape_of: Callable[[str], str],
+    *,
+    closure: str,
+    min_duration: float = MIN_DURATION,
+) -> CueTable:
+    """:func:`cue_timeline` as columns (:class:`CueTable`).
+
+    Runs of one shape are joined at once; only the cues too short to stand alone and the
+    ones after them (whose start an absorption or a lengthening moves) are visited one by
+    one, in time order, as the rule reads: the same cues, to the bit.
+    """
+    if not phones:
+        return CueTable([], np.empty(0), np.empty(0))
+    shapes = {name: shape_of(name) for name in {p.phone for p in phones}}
+    names = list(shapes.values())
+    code_of = {name: i for i, name in enumerate(dict.fromkeys(names))}
+    shape_codes = {phone: code_of[shape] for phone, shape in shapes.items()}
+    shape_names = list(code_of)
+    codes = np.array([shape_codes[p.phone] for p in phones], dtype=np.intp)
+    firsts, lasts = _runs(codes)
+    values = codes[firsts]
+    starts = np.array([p.start for p in phones])[firsts].tolist()
+    ends = np.array([p.end for p in phones])[lasts].tolist()
+    n = len(starts)
+    least = min_duration - 1e-9
+    durations = np.array(ends) - np.array(starts)
+    short = np.flatnonzero(durations < least)
+    closure_code = code_of.get(closure, -1)
+    kept = np.ones(n, dtype=bool)
+    # The kept cue before each visited one (absorbed cues are not kept).
+    before_of: dict[int, int | None] = {}
+    visits = sorted({*short.tolist(), *(short[short + 1 < n] + 1).tolist()})
+    for i in visits:
+        j = i - 1
+        if j >= 0 and not kept[j]:
+            j = before_of[j]
+        previous = None if j is None or j < 0 else j
+        before_of[i] = previous
+        following = i + 1 if i + 1 < n else None
+        if ends[i] - starts[i] >= least or (previous is None and following is None):
+            continue
+        if values[i] == closure_code:
+            _lengthen_at(i, previous, following, starts, ends, min_duration)
+            continue
+        before = ends[previous] - starts[previous] if previous is not None else -1.0
+        after = ends[following] - starts[following] if following is not None else -1.0
+        if before >= after:
+            ends[previous] = ends[i]  # absorbed by the cue before
         else:
-            out.append(cue)
-    return out
+            starts[following] = starts[i]  # absorbed by the cue after
+        kept[i] = False
+    index = np.flatnonzero(kept)
+    firsts, lasts = _runs(values[index])
+    return CueTable(
+        [shape_names[code] for code in values[index[firsts]].tolist()],
+        np.array(starts)[index[firsts]],
+        np.array(ends)[index[lasts]],
+    )
 
 
 def cue_timeline(
@@ -78,41 +168,19 @@ def cue_timeline(
     list of Cue
         Consecutive cues, neighbours always of different shapes.
     """
-    shapes: dict[str, str] = {}
-    for p in phones:
-        if p.phone not in shapes:
-            shapes[p.phone] = shape_of(p.phone)
-    cues = _merged([[shapes[p.phone], p.start, p.end] for p in phones])
-    out: list[list] = []
-    i = 0
-    while i < len(cues):
-        cue = cues[i]
-        following = cues[i + 1] if i + 1 < len(cues) else None
-        previous = out[-1] if out else None
-        if cue[2] - cue[1] >= min_duration - 1e-9 or (previous is None and following is None):
-            out.append(cue)
-        elif cue[0] == closure:
-            _lengthen(cue, previous, following, min_duration)
-            out.append(cue)
-        else:
-            before = previous[2] - previous[1] if previous is not None else -1.0
-            after = following[2] - following[1] if following is not None else -1.0
-            if before >= after:
-                previous[2] = cue[2]  # absorbed by the cue before
-            else:
-                following[1] = cue[1]  # absorbed by the cue after
-        i += 1
-    return [Cue(value, start, end) for value, start, end in _merged(out)]
+    return cue_table(phones, shape_of, closure=closure, min_duration=min_duration).cues()
 
 
-def _lengthen(cue: list, previous: list | None, following: list | None, least: float) -> None:
-    missing = least - (cue[2] - cue[1])
-    spare_after = following[2] - following[1] - least if following is not None else -1.0
-    spare_before = previous[2] - previous[1] - least if previous is not None else -1.0
+def _lengthen_at(
+    i: int, previous: int | None, following: int | None, starts: list, ends: list, least: float
+) -> None:
+    missing = least - (ends[i] - starts[i])
+    spare_after = ends[following] - starts[following] - least if following is not None else -1.0
+    spare_before = ends[previous] - starts[previous] - least if previous is not None else -1.0
     # The lips close at the phone's onset: grow into the next cue first, keeping the onset.
     if spare_after >= missing:
-        cue[2] += missing
-        following[1] = cue[2]
+        ends[i] += missing
+        starts[following] = ends[i]
     elif spare_before >= missing:
-        cue[1] -= missing
-        previous[2] = cue[1]
+        starts[i] -= missing
+        ends[previous] = starts[i]

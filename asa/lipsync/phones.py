@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import re
-import weakref
 from dataclasses import dataclass
 
 from asa.lipsync.tables import (
@@ -13,7 +12,15 @@ from asa.lipsync.tables import (
     SILENCE,
 )
 
-__all__ = ["SYMBOL_SETS", "Phone", "spoken_phones", "symbol_set", "to_arpabet"]
+__all__ = [
+    "SYMBOL_SETS",
+    "Phone",
+    "same_key",
+    "speech_key",
+    "spoken_phones",
+    "symbol_set",
+    "to_arpabet",
+]
 
 #: The symbol sets we read, and the table of each.
 SYMBOL_SETS = ("espeak", "arpabet", "polly")
@@ -22,7 +29,7 @@ SYMBOL_SETS = ("espeak", "arpabet", "polly")
 _BACKEND_SETS = {"espeak": "espeak", "polly": "polly", "estimate": "arpabet"}
 _ALIGNER_SILENCES = frozenset({"", "sil", "sp", "spn", "<sil>", "<eps>", "{sl}", "pau", "_", "#"})
 _STRESS_DIGIT = re.compile(r"[012]$")
-# The phones of the speech last asked about (by weak reference).
+# The phones of the speech last asked about, by what they are made of (see _key).
 _LAST: dict = {}
 
 
@@ -118,8 +125,8 @@ def spoken_phones(speech) -> list[Phone]:
     list of Phone
         In time order, each starting where the previous one ends.
     """
-    cached = _LAST.get("speech")
-    if cached is not None and cached() is speech:
+    key = speech_key(speech)
+    if same_key(_LAST.get("key"), key):
         return list(_LAST["phones"])
     symbols = symbol_set(speech)
     out: list[Phone] = []
@@ -155,6 +162,22 @@ def spoken_phones(speech) -> list[Phone]:
             out[-1] = Phone(SILENCE, out[-1].start, duration)
         else:
             out.append(Phone(SILENCE, cursor, duration))
-    # Speech is immutable: the viseme cues and the mouth tracks of one speech share this.
-    _LAST["speech"], _LAST["phones"] = weakref.ref(speech), tuple(out)
+    # Speech is immutable: the mouth tracks and the viseme cues of one speech share this.
+    _LAST["key"], _LAST["phones"] = key, tuple(out)
     return out
+
+
+def speech_key(speech) -> tuple:
+    """What the phones of ``speech`` are made of: its phonemes (the tuple itself), backend
+    and duration.
+
+    The script a pipeline returns holds a copy of the speech its mouth was made from (the
+    text shown without markup, the same phonemes), so a cache of the last speech's phones
+    keyed on this is hit by the writers; holding the phonemes keeps their identity valid.
+    """
+    return (speech.phonemes, speech.backend, float(speech.duration))
+
+
+def same_key(cached: tuple | None, key: tuple) -> bool:
+    """Whether two :func:`speech_key` keys name the same phones (the phonemes by identity)."""
+    return cached is not None and cached[0] is key[0] and cached[1:] == key[1:]

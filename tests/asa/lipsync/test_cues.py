@@ -101,3 +101,74 @@ def test_polly_visemes_give_cues(speech_of):
 def test_speech_without_phonemes_has_no_cues(speech_of):
     speech = speech_of([])
     assert viseme_cues(speech) == [] and rhubarb_cues(speech) == []
+
+
+def _rule_by_rule(phones, shape_of, closure, least=MIN_DURATION):
+    """The frame-safe rule of asa.lipsync.cues read one cue at a time, as a reference."""
+    cues = []
+    for p in phones:
+        shape = shape_of(p.phone)
+        if cues and cues[-1][0] == shape:
+            cues[-1][2] = p.end
+        else:
+            cues.append([shape, p.start, p.end])
+    out = []
+    for i, cue in enumerate(cues):
+        following = cues[i + 1] if i + 1 < len(cues) else None
+        previous = out[-1] if out else None
+        if cue[2] - cue[1] >= least - 1e-9 or (previous is None and following is None):
+            out.append(cue)
+            continue
+        if cue[0] == closure:
+            missing = least - (cue[2] - cue[1])
+            after = following[2] - following[1] - least if following else -1.0
+            before = previous[2] - previous[1] - least if previous else -1.0
+            if after >= missing:
+                cue[2] += missing
+                following[1] = cue[2]
+            elif before >= missing:
+                cue[1] -= missing
+                previous[2] = cue[1]
+            out.append(cue)
+            continue
+        before = previous[2] - previous[1] if previous else -1.0
+        after = following[2] - following[1] if following else -1.0
+        if before >= after:
+            previous[2] = cue[2]
+        else:
+            following[1] = cue[1]
+    merged = []
+    for cue in out:
+        if merged and merged[-1][0] == cue[0]:
+            merged[-1][2] = cue[2]
+        else:
+            merged.append(cue)
+    return [tuple(cue) for cue in merged]
+
+
+def test_the_cue_table_follows_the_rule_cue_by_cue_to_the_bit():
+    rng = np.random.default_rng(5)
+    shape = {"a": "A", "b": "B", "c": "C", "d": "A"}.get
+    lengths = np.array([0.01, 0.02, 0.03, 0.04, 0.05, 0.1, 0.2])
+    for trial in range(3000):
+        n = int(rng.integers(1, 12))
+        spans = rng.choice(lengths, size=n) * (rng.uniform(0.5, 1.5, size=n) if trial % 2 else 1)
+        edges = np.concatenate(([0.0], np.cumsum(spans))).tolist()
+        phones = [Phone(str(rng.choice(list("abcd"))), edges[i], edges[i + 1]) for i in range(n)]
+        for closure in ("A", "B", "Z"):
+            cues = cue_timeline(phones, shape, closure=closure)
+            expected = _rule_by_rule(phones, shape, closure)
+            assert [(c.value, c.start, c.end) for c in cues] == expected
+
+
+def test_the_phones_of_a_speech_are_reused_by_a_copy_with_the_same_phonemes(speech_of):
+    import dataclasses
+
+    speech = speech_of([("p", 0.1), ("a", 0.2), ("m", 0.1)], backend="espeak")
+    phones = spoken_phones(speech)
+    shown = dataclasses.replace(speech, text="WORD")  # as the pipeline's shown text
+    again = spoken_phones(shown)
+    assert again == phones and all(a is b for a, b in zip(again, phones, strict=True))
+    longer = dataclasses.replace(speech, duration=speech.duration + 1.0)
+    assert spoken_phones(longer)[-1].end == speech.duration + 1.0
+    assert viseme_cues(longer)[-1].end == speech.duration + 1.0
