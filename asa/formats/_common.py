@@ -37,6 +37,7 @@ __all__ = [
     "spans_fit",
     "speech_from_words",
     "strings_chars",
+    "table_blocks",
     "table_bytes",
     "write_table",
 ]
@@ -627,6 +628,12 @@ def write_table(
         # Read-only: the block is nobody else's, so a stream may keep it without a copy
         # (asa.commands._outputs.RenderedOutput).
         stream.write(memoryview(chunk).toreadonly())
+
+
+def table_blocks(fields: Sequence[np.ndarray | bytes], n: int):
+    """The text of :func:`table_bytes` a block of rows at a time (new objects, each whole
+    rows, in order): for a writer that changes the text of each block before writing it."""
+    return _table_chunks(fields, n)
 
 
 def _table_chunks(fields: Sequence[np.ndarray | bytes], n: int):

@@ -467,9 +467,10 @@ def _escaped(values) -> list[bytes]:
 
 def _choice(values: list[str]) -> np.ndarray:
     """Escaped attribute texts of ``values`` as padded rows (:func:`choice_chars`)."""
-    codes: dict[str, int] = {}
-    index = [codes.setdefault(v, len(codes)) for v in values]
-    return choice_chars(_escaped(list(codes)), np.array(index, dtype=np.intp))
+    distinct = list(dict.fromkeys(values))
+    codes = {value: i for i, value in enumerate(distinct)}
+    index = np.fromiter(map(codes.__getitem__, values), dtype=np.intp, count=len(values))
+    return choice_chars(_escaped(distinct), index)
 
 
 def _optional(name: str, values: Sequence[int | None]) -> np.ndarray:

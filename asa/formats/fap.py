@@ -64,7 +64,7 @@ from typing import IO, Any
 import numpy as np
 
 from asa.errors import FormatError
-from asa.formats._common import check_options, integer_columns, write_table
+from asa.formats._common import check_options, integer_columns, table_blocks
 from asa.script import Script
 
 __all__ = [
@@ -178,10 +178,21 @@ def write(script: Script, stream: IO[bytes], **options: Any) -> None:
     texts = []
     for i in range(len(columns)):
         texts.append(made[i] if i in made else texts[-1])
-    fields: list[np.ndarray | bytes] = [b"\n" + mask.encode("ascii") + b"\n", texts[0]]
+    # The table holds the values only, a line each: its padding is dropped from them alone,
+    # and each line end becomes the mask line before the next frame's values (one replace
+    # pass over a block, where the mask would otherwise go through the padding's deletion).
+    fields: list[np.ndarray | bytes] = [texts[0]]
     for text in texts[1:]:
         fields += [b" ", text]
-    write_table(stream, fields, tracks.n_frames, prefix=header)
+    fields.append(b"\n")
+    stream.write(header)
+    opening = b"\n" + mask.encode("ascii") + b"\n"
+    for block in table_blocks(fields, tracks.n_frames):
+        # Values never hold a line end: every one in a block ends a frame's values.
+        lines = block.replace(b"\n", opening)
+        stream.write(opening)
+        # The block's own new text, handed on read-only (uncopied by RenderedOutput).
+        stream.write(memoryview(lines)[: -len(opening)].toreadonly())
     stream.write(b"\n")
 
 
