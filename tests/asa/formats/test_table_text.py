@@ -67,6 +67,22 @@ def test_trimmed_numbers_are_json_of_the_rounded_float(rng, decimals):
     assert lines.split(b"\n")[:-1] == expected
 
 
+@pytest.mark.parametrize("decimals", [1, 4, 6])
+def test_columns_mostly_of_zeros_are_written_as_any_other(rng, decimals):
+    # A face or a mouth at rest: most values exactly 0 (or -0.0), the others anything,
+    # ties included; only the others are formatted, the zeros get one row's text.
+    values = _values(rng, 4000)
+    values[rng.random(values.size) < 0.9] = 0.0
+    values[rng.random(values.size) < 0.05] = -0.0
+    assert np.count_nonzero(values) * 4 < values.size
+    for field in (Numbers(values, decimals), number_chars(values, decimals)):
+        lines = bytes(table_bytes([field, b"\n"], values.size)).split(b"\n")[:-1]
+        assert lines == _python(values, decimals)
+    trimmed = bytes(table_bytes([Numbers(values, decimals, trim=True), b"\n"], values.size))
+    expected = [repr(round(v, decimals) + 0.0).encode() for v in values.tolist()]
+    assert trimmed.split(b"\n")[:-1] == expected
+
+
 def test_non_finite_and_huge_values_are_written_as_num_writes_them():
     values = np.array([np.nan, np.inf, -np.inf, 1e20, -1e16, 1.25, -0.0])
     lines = bytes(table_bytes([Numbers(values, 4), b";"], values.size)).split(b";")[:-1]
