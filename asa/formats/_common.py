@@ -170,12 +170,6 @@ class Numbers:
             plain=plain,
         )
         self.width = self.layout.width
-        # Tracks hold long stretches of exact zeros (a face or a mouth at rest): where they
-        # are many, only the other values are formatted and the zeros get one row's text.
-        self._zero_row = None
-        if plain and values.size and np.count_nonzero(values) * _ZERO_SHARE < values.size:
-            self._zero_row = np.empty((1, self.width), dtype=np.uint8)
-            _number_block(np.zeros(1), self._zero_row, self.layout)
         # Non-finite or huge values may need more room: those columns are made up front.
         self._chars = None if plain else self._made()
 
@@ -205,16 +199,7 @@ class Numbers:
         if self._chars is not None:
             out[:] = self._chars[begin:end]
             return
-        values = self.values[begin:end]
-        if self._zero_row is None:
-            rows = _number_block(values, out, self.layout)
-        else:
-            # -0.0 is a zero too: num() and json write it as 0.0.
-            moving = np.flatnonzero(values)
-            out[:] = self._zero_row
-            chars = np.empty((moving.size, self.width), dtype=np.uint8)
-            rows = moving[_number_block(values[moving], chars, self.layout)]
-            out[moving] = chars
+        rows = _number_block(self.values[begin:end], out, self.layout)
         for row, text in zip(rows.tolist(), self._python(rows + begin), strict=True):
             if len(text) > self.width:  # the layout has room for every rounding
                 raise RuntimeError(f"{text!r} does not fit a column of {self.width} bytes")
@@ -248,7 +233,6 @@ def number_chars(values: np.ndarray, decimals: int, *, trim: bool = False) -> np
 
 
 _BLOCK = 16384
-_ZERO_SHARE = 4  # a column of numbers at least 3/4 zeros formats only the others (measured)
 
 
 class _Layout:
