@@ -88,10 +88,12 @@ def _table(speech, shape: str, closure: str, min_duration: float) -> CueTable:
     if not speech.phonemes:
         return cue_table([], str, closure=closure)
     key = speech_key(speech)
-    if not same_key(_TABLES.get("key"), key):
-        _TABLES.clear()
-        _TABLES["key"] = key
-    table = _TABLES.get((shape, min_duration))
+    last = _TABLES.get("entry")
+    if last is None or not same_key(last[0], key):
+        # One item, set at once: a thread reading meanwhile sees the old speech's or this one's.
+        last = _TABLES["entry"] = (key, {})
+    tables = last[1]
+    table = tables.get((shape, min_duration))
     if table is None:
         table = cue_table(
             spoken_phones(speech),
@@ -99,7 +101,7 @@ def _table(speech, shape: str, closure: str, min_duration: float) -> CueTable:
             closure=closure,
             min_duration=min_duration,
         )
-        _TABLES[(shape, min_duration)] = table
+        tables[(shape, min_duration)] = table
     return table
 
 

@@ -126,8 +126,9 @@ def spoken_phones(speech) -> list[Phone]:
         In time order, each starting where the previous one ends.
     """
     key = speech_key(speech)
-    if same_key(_LAST.get("key"), key):
-        return list(_LAST["phones"])
+    last = _LAST.get("entry")
+    if last is not None and same_key(last[0], key):
+        return list(last[1])
     symbols = symbol_set(speech)
     out: list[Phone] = []
     cursor = 0.0
@@ -163,7 +164,8 @@ def spoken_phones(speech) -> list[Phone]:
         else:
             out.append(Phone(SILENCE, cursor, duration))
     # Speech is immutable: the mouth tracks and the viseme cues of one speech share this.
-    _LAST["key"], _LAST["phones"] = key, tuple(out)
+    # One item, set at once: a thread reading meanwhile sees the old pair or the new one.
+    _LAST["entry"] = (key, tuple(out))
     return out
 
 
