@@ -68,7 +68,7 @@ def main() -> int:
     args = parser.parse_args()
 
     from asa.formats.wav import write_wav_stream
-    from asa.lipsync import phones, rhubarb_cues, viseme_cues, with_mouth
+    from asa.lipsync import clear_caches, rhubarb_cues, viseme_cues, with_mouth
     from asa.speech import synthesize
     from huge.tracks import Tracks
 
@@ -79,13 +79,13 @@ def main() -> int:
     head = Tracks(fps=args.fps, channels={c: np.zeros(n_frames) for c in ("pitch", "yaw", "roll")})
 
     def lip_sync():
-        phones._LAST.clear()  # every run starts from the phonemes, as for a new speech
+        clear_caches()  # every run starts from the phonemes, as for a new speech
         return viseme_cues(speech), with_mouth(head, speech)
 
     lips, (cues, _) = _median_time(lip_sync, args.repeat)
 
     def rhubarb():
-        phones._LAST.clear()
+        clear_caches()
         return rhubarb_cues(speech)
 
     rhubarb_time, shapes = _median_time(rhubarb, args.repeat)

@@ -18,6 +18,7 @@ writes it when the tracks hold it.
 
 from __future__ import annotations
 
+from asa.lipsync import phones
 from asa.lipsync.coarticulation import MOUTH_CHANNELS, VISEME_CHANNELS, mouth_frames
 from asa.lipsync.cues import MIN_DURATION, Cue, CueTable, cue_table
 from asa.lipsync.phones import Phone, same_key, speech_key, spoken_phones, symbol_set
@@ -31,6 +32,7 @@ __all__ = [
     "Cue",
     "CueTable",
     "Phone",
+    "clear_caches",
     "has_mouth",
     "mouth_channels",
     "rhubarb_cues",
@@ -82,6 +84,12 @@ def rhubarb_table(speech, *, min_duration: float = MIN_DURATION) -> CueTable:
 # The cue tables of the speech last asked about: the BML dialects and Rhubarb of one
 # script share them (keyed as spoken_phones' cache).
 _TABLES: dict = {}
+
+
+def clear_caches() -> None:
+    """Forget the phones and cue tables of the last speech (benchmarks time them anew)."""
+    _TABLES.clear()
+    phones._LAST.clear()
 
 
 def _table(speech, shape: str, closure: str, min_duration: float) -> CueTable:
