@@ -21,7 +21,9 @@ editable install under ``PYTHONDONTWRITEBYTECODE`` would otherwise repeat on eve
    ``--repeat``; beside it its first write right after the ``speak`` (every writer warmed on
    another script before, so that nothing of this text is cached but what ``speak`` left)
    and, for comparison with figures measured before, the best of ``--repeat`` into an
-   ``io.BytesIO``, which no command writes into any more.
+   ``io.BytesIO``, which no command writes into any more. The lip-sync cue tables (BML,
+   Rhubarb) are made anew in every repeat, as in a command's one write; the phones the
+   ``speak`` computed for the mouth are reused, as a command's writers reuse them.
 6. In process: the ``estimate`` backend against the ``espeak`` backend on the same text,
    best of ``--repeat`` each (target <= 0.2).
 
@@ -161,6 +163,7 @@ def bench_in_process(text: str, repeat: int) -> None:
     from asa.commands._outputs import Output, render_output
     from asa.errors import AsaError
     from asa.formats import FORMATS
+    from asa.lipsync import clear_caches
     from asa.pipeline import speak
     from asa.settings import Settings
     from asa.speech import synthesize
@@ -206,19 +209,29 @@ def bench_in_process(text: str, repeat: int) -> None:
     print(
         f"  {'writer':<10} {'first ms':>9} {'best ms':>8} {'% of synthesis':>15} {'BytesIO ms':>11}"
     )
+
+    def rendered(output) -> None:
+        # As a command's one write: the cue tables a writer makes are not reused from the
+        # repeat before (the phones, which speak's mouth made, are).
+        clear_caches(keep_phones=True)
+        render_output(script, output)
+
+    def in_bytesio(output) -> None:
+        clear_caches(keep_phones=True)
+        FORMATS[output.format].writer(script, io.BytesIO(), **output.options)
+
     for output in outputs:
-        writer = FORMATS[output.format].writer
-        seconds = _best(lambda o=output: render_output(script, o), repeat)
-        in_bytesio = _best(lambda w=writer, o=output: w(script, io.BytesIO(), **o.options), repeat)
+        seconds = _best(lambda o=output: rendered(o), repeat)
+        into_bytesio = _best(lambda o=output: in_bytesio(o), repeat)
         total += seconds
         total_first += first[output.format]
-        total_bytesio += in_bytesio
+        total_bytesio += into_bytesio
         share = seconds / espeak
         worst = max(worst, (output.format, share), key=lambda item: item[1])
         flag = "" if share <= TARGET_WRITER_SHARE else "  ABOVE TARGET"
         print(
             f"  {output.format:<10} {first[output.format] * 1e3:9.2f} {seconds * 1e3:8.2f} "
-            f"{share * 100:14.1f}% {in_bytesio * 1e3:11.2f}{flag}"
+            f"{share * 100:14.1f}% {into_bytesio * 1e3:11.2f}{flag}"
         )
     share = total / espeak
     print(

@@ -86,10 +86,13 @@ def rhubarb_table(speech, *, min_duration: float = MIN_DURATION) -> CueTable:
 _TABLES: dict = {}
 
 
-def clear_caches() -> None:
-    """Forget the phones and cue tables of the last speech (benchmarks time them anew)."""
+def clear_caches(*, keep_phones: bool = False) -> None:
+    """Forget the cue tables and (unless ``keep_phones``) the phones of the last speech, so
+    that a benchmark times them anew (``keep_phones``: as a writer after ``speak``, whose
+    mouth made the phones)."""
     _TABLES.clear()
-    phones._LAST.clear()
+    if not keep_phones:
+        phones._LAST.clear()
 
 
 def _table(speech, shape: str, closure: str, min_duration: float) -> CueTable:
