@@ -21,6 +21,7 @@ import numpy as np
 import asa
 from asa.inducement import text_inducements
 from asa.lexical.analyze import analyze_segmented, segment
+from asa.lexical.document import Document
 from asa.lipsync import has_mouth, with_mouth
 from asa.motion import KEEP_OFFSET, induce_rate, quickened, recorded_tracks, render_tracks
 from asa.script import Script
@@ -31,7 +32,7 @@ from huge.face import with_face
 from huge.limits import check_duration
 from huge.sync import synchronize
 
-__all__ = ["check_fps", "rerender", "speak"]
+__all__ = ["check_fps", "rerender", "speak", "speak_analysed"]
 
 
 def _check_text_duration(n_words: int, *, rate: float | None, timing) -> None:
@@ -54,7 +55,14 @@ FACE_STREAM = 18
 def speak(
     text: str, settings: Settings | None = None, *, given: Iterable[str] = (), **changes
 ) -> Script:
-    """Give ``text`` speech and head gestures.
+    """Give ``text`` speech and head gestures (:func:`speak_analysed`, the script alone)."""
+    return speak_analysed(text, settings, given=given, **changes)[0]
+
+
+def speak_analysed(
+    text: str, settings: Settings | None = None, *, given: Iterable[str] = (), **changes
+) -> tuple[Script, Document]:
+    """Give ``text`` speech and head gestures; also return the text's analysis.
 
     Parameters
     ----------
@@ -71,11 +79,13 @@ def speak(
 
     Returns
     -------
-    Script
+    script : Script
         Speech (audio where the backend gives it), gestures and pitch/yaw/roll tracks (and,
         with ``face=True``, the face layer's gestures and channels, :mod:`huge.face`; with
         ``mouth=True`` and timed phonemes, the mouth channels, :mod:`asa.lipsync`); its
         ``meta`` records every setting that changed them (:meth:`Settings.meta`).
+    document : Document
+        The analysis of ``text`` (with ``given`` taken into account).
 
     Raises
     ------
@@ -138,7 +148,8 @@ def speak(
         "generator": f"asa {asa.__version__}",
         **settings.meta(backend=speech.backend, model_name=gesture_model.name),
     }
-    return Script(speech=_shown(speech, document), timeline=timeline, tracks=tracks, meta=meta)
+    script = Script(speech=_shown(speech, document), timeline=timeline, tracks=tracks, meta=meta)
+    return script, document
 
 
 def _motion(settings: Settings, gesture_model) -> dict:

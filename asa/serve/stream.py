@@ -22,9 +22,11 @@ pace ``realtime`` each sentence is sent when its time comes, followed by one ``f
 message per track frame at the track fps; a Live Link target gets the frames as Live Link
 Face packets at the same pace.
 
-One connection is one speaker: a content word it has said once is given, not new, in every
-later sentence of that connection (:func:`given_lemmas`), as it would be in one text spoken
-whole. Every accepted ``speak`` leaves its words given, even if it is cancelled.
+One connection is one speaker: a content word it has said once is given, not new, in the
+later sentences of that connection, as it would be in one text spoken whole, while its lemma
+is among the :data:`~asa.serve.given.GIVEN_LIMIT` last mentioned (:mod:`asa.serve.given`).
+The workers find each sentence's lemmas as they analyse it. Every accepted ``speak`` leaves
+its words given, even if it is cancelled.
 
 The connection holds one :class:`numpy.random.Generator` seeded by its seed. Each accepted
 ``speak`` draws the seeds of its sentences from it, in order, so the same messages sent with
@@ -46,6 +48,7 @@ import numpy as np
 from asa.errors import AsaError, ParameterError
 from asa.formats.livelink import frame_values
 from asa.serve.config import PACES, ServerConfig, is_loopback
+from asa.serve.given import remembered, text_lemmas
 from asa.serve.livelink import LiveLinkSender, parse_target
 from asa.serve.options import SPEAK_FIELDS, speak_options
 from asa.serve.workers import Busy, WorkerDied, WorkerPool, sentence_job
@@ -63,9 +66,6 @@ _timeout = getattr(asyncio, "timeout", None)
 # Texts up to this many characters are cut into sentences on the event loop (well under a
 # millisecond); longer ones in a thread, so that other connections' frames keep their pace.
 _INLINE_TEXT = 1000
-# A connection that has mentioned more lemmas than this sends each worker only those of its
-# sentence, which takes analysing the sentence first.
-_GIVEN_SENT_WHOLE = 300
 
 
 def sentence_chunks(text: str) -> list[tuple[int, str]]:
@@ -101,31 +101,14 @@ def sentence_chunks(text: str) -> list[tuple[int, str]]:
     return [(a, text[a:b]) for a, b in itertools.pairwise(cuts) if text[a:b].strip()]
 
 
-def given_lemmas(
-    texts: list[str], *, given: frozenset[str]
-) -> tuple[list[frozenset[str]], frozenset[str]]:
-    """What is given in each of ``texts``, spoken in turn after the lemmas ``given``.
-
-    A content word is new at its first mention and given after it (:func:`asa.lexical.analyze`);
-    this carries that across the sentences of one stream, each analysed alone, as the
-    workers analyse it.
-
-    Returns
-    -------
-    before : list of frozenset of str
-        Per text, the lemmas of its content words mentioned before it (what
-        ``analyze(text, given=...)`` needs to know of the past).
-    after : frozenset of str
-        ``given`` and every content lemma of ``texts``.
-    """
-    from asa.lexical import analyze
-
-    running, before = set(given), []
+def _remembered_texts(memory: tuple[str, ...], texts: list[str]) -> tuple[str, ...]:
+    # A text that cannot be analysed (its worker said why) leaves nothing given.
     for text in texts:
-        mentioned = {t.norm for t in analyze(text).words if t.coarse == "content"}
-        before.append(frozenset(mentioned & running))
-        running |= mentioned
-    return before, frozenset(running)
+        try:
+            memory = remembered(memory, text_lemmas(text))
+        except (AsaError, HugeError):
+            pass
+    return memory
 
 
 def _r(value: float) -> float:
@@ -237,10 +220,8 @@ class _Utterance:
     chunks: list[tuple[int, str]]
     seeds: list[int]
     settings: Settings
-    # Lemmas given before each sentence; only the first is known when the utterance is
-    # accepted, the others once ``analysed`` is set.
-    given: list[frozenset[str]]
-    analysed: asyncio.Event
+    # Sentences whose lemmas the connection's memory holds (their results came in).
+    remembered: int = 0
 
 
 class _Session:
@@ -262,7 +243,9 @@ class _Session:
             else None
         )
         self.clock = 0.0
-        self.given: frozenset[str] = frozenset()  # content lemmas mentioned so far
+        # Content lemmas of the sentences whose results came in (or that were dropped),
+        # least recently mentioned first (asa.serve.given).
+        self.given: tuple[str, ...] = ()
         self.sequence = 0
         self.next_number = 1
         self.utterances: deque[_Utterance] = deque()
@@ -487,15 +470,7 @@ class _Session:
         if self.rng is None:
             self.rng = np.random.default_rng(self.seed)
         seeds = [int(s) for s in self.rng.integers(0, 2**63 - 1, size=len(chunks))]
-        texts = [piece for _, piece in chunks]
-        utterance = _Utterance(
-            self.next_number, chunks, seeds, settings, [self.given], asyncio.Event()
-        )
-        # What is given before the first sentence is known: it is synthesized at once, while
-        # the sentences are analysed here for what each of them leaves given to the next
-        # (unless the connection's lemmas are too many to send along to a worker cheaply).
-        if len(self.given) > _GIVEN_SENT_WHOLE:
-            await self._analyse(utterance, texts)
+        utterance = _Utterance(self.next_number, chunks, seeds, settings)
         self.next_number += 1
         self.utterances.append(utterance)
         self.waiting_sentences += len(chunks)
@@ -507,22 +482,25 @@ class _Session:
             self.send({"type": "accepted", "utterance": utterance.number, "sentences": len(chunks)})
         )
         task.add_done_callback(self._sent)
-        if not utterance.analysed.is_set():
-            await asyncio.sleep(0)  # the producer (woken first) submits the first sentence
-            await self._analyse(utterance, texts)
 
-    async def _analyse(self, utterance: _Utterance, texts: list[str]) -> None:
-        # Every accepted utterance leaves its words given, spoken or cancelled, so that a
-        # replay of the same messages gives the same bytes.
-        try:
-            if sum(map(len, texts)) <= _INLINE_TEXT:
-                before, self.given = given_lemmas(texts, given=self.given)
-            else:  # a long text is analysed beside the event loop, which goes on serving
-                before, self.given = await asyncio.to_thread(given_lemmas, texts, given=self.given)
-        except (AsaError, HugeError):
-            before = [self.given] * len(texts)  # the worker reports what is wrong
-        utterance.given[:] = before
-        utterance.analysed.set()
+    def _remember(self, utterance: _Utterance, lemmas) -> None:
+        # Called as each result comes in, before anything awaits: in sentence order.
+        self.given = remembered(self.given, lemmas)
+        utterance.remembered += 1
+
+    async def _remember_dropped(self, utterances) -> None:
+        """Remember the lemmas of the sentences of ``utterances`` no result brought (they
+        were cancelled, or an earlier one failed), so that every accepted text leaves its
+        words given and a replay of the same messages gives the same bytes."""
+        texts = [text for u in utterances for _, text in u.chunks[u.remembered :]]
+        for u in utterances:
+            u.remembered = len(u.chunks)
+        if not texts:
+            return
+        if sum(map(len, texts)) <= _INLINE_TEXT:
+            self.given = _remembered_texts(self.given, texts)
+        else:  # a long text is analysed beside the event loop, which goes on serving
+            self.given = await asyncio.to_thread(_remembered_texts, self.given, texts)
 
     def _sent(self, task: asyncio.Future) -> None:
         if task.cancelled():
@@ -536,6 +514,7 @@ class _Session:
     async def _cancel(self) -> None:
         stopped = [u.number for u in self.utterances]
         self._stop_tasks()
+        await self._remember_dropped(list(self.utterances))
         playing = set()
         while not self.playlist.empty():
             item = self.playlist.get_nowait()
@@ -578,6 +557,7 @@ class _Session:
                 try:
                     await self._produce_one(utterance)
                 except _ClientError as error:
+                    await self._remember_dropped([utterance])
                     await self.send(
                         {
                             "type": "error",
@@ -599,12 +579,11 @@ class _Session:
             for index in range(count):
                 while submitted < count and len(futures) < LOOKAHEAD:
                     _offset, text = chunks[submitted]
-                    if submitted > 0:
-                        await utterance.analysed.wait()
                     try:
                         settings = utterance.settings.replace(seed=utterance.seeds[submitted])
-                        given = utterance.given[submitted]
-                        job = self.pool.submit(sentence_job, text, settings, given)
+                        # The sentences still being synthesized: the worker adds their lemmas.
+                        before = tuple(t for _, t in chunks[utterance.remembered : submitted])
+                        job = self.pool.submit(sentence_job, text, settings, self.given, before)
                         futures.append(asyncio.wrap_future(job))
                     except Busy as busy:
                         if futures:
@@ -623,6 +602,7 @@ class _Session:
                     raise _ClientError(
                         503, f"speech worker failed: {error}", retry_after=1
                     ) from None
+                self._remember(utterance, result["lemmas"])
                 produced += 1
                 self.waiting_sentences -= 1
                 await self._emit(utterance, index, result, last=index == count - 1)

@@ -25,7 +25,7 @@ import socket
 import threading
 import time
 from collections import deque
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from concurrent.futures import Future
 from multiprocessing import connection as mp_connection
 from typing import Any
@@ -35,7 +35,14 @@ import numpy as np
 from asa.errors import AsaError
 from asa.settings import Settings
 
-__all__ = ["Busy", "WorkerDied", "WorkerPool", "document_job", "sentence_job", "voices_job"]
+__all__ = [
+    "Busy",
+    "WorkerDied",
+    "WorkerPool",
+    "document_job",
+    "sentence_job",
+    "voices_job",
+]
 
 
 class Busy(AsaError):
@@ -55,10 +62,8 @@ def _start_worker(model: str | None, backend: str) -> None:
     # worker interrupted on its own would only print a traceback.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     # Load the model, the tagger and the speech engine before the first request needs them.
-    from asa.pipeline import speak
-
     try:
-        speak("Ready.", model=model, backend=backend)
+        sentence_job("Ready.", Settings(model=model, backend=backend), (), ("Ready.",))
     except Exception:
         pass
 
@@ -88,16 +93,21 @@ def document_job(text: str, settings: Settings, format_name: str, format_options
 
 
 def sentence_job(
-    text: str, settings: Settings, given: frozenset[str] = frozenset()
+    text: str,
+    settings: Settings,
+    given: Iterable[str] = (),
+    before: tuple[str, ...] = (),
 ) -> dict[str, Any]:
     """Speak one sentence with ``settings`` (its seed included); runs in a worker.
 
-    ``given`` holds the lemmas the speaker mentioned before (their words are given, not
-    new: :func:`asa.lexical.analyze`).
+    ``given`` holds the lemmas the speaker mentioned before, least recently mentioned first
+    (their words are given, not new: :mod:`asa.serve.given`), and ``before`` the texts
+    spoken after those and just before this one (the sentence still being synthesized when
+    this one was queued): their lemmas are remembered here, in order, first.
 
     The tracks are rounded and written as JSON here, in the worker, with numpy: the event
     loop only splices that text into the sentence's message (see
-    :func:`asa.serve.stream.sentence_text`).
+    :func:`asa.serve.stream.sentence_message`).
 
     Returns
     -------
@@ -106,12 +116,17 @@ def sentence_job(
         (spans in ``text``), ``phonemes``, ``gestures`` (times in seconds from the start of
         this sentence), ``fps``, ``channels`` (name -> values in degrees or weights, rounded
         to 4 decimals, a float array per channel), ``channels_json`` (the JSON object of
-        those lists, as ``json.dumps`` writes it with no spaces) and ``pcm`` (16-bit
-        little-endian mono samples, or None).
+        those lists, as ``json.dumps`` writes it with no spaces), ``pcm`` (16-bit
+        little-endian mono samples, or None) and ``lemmas`` (:func:`asa.serve.given.lemmas_of`
+        the sentence: what it leaves given).
     """
-    from asa.pipeline import speak
+    from asa.pipeline import speak_analysed
+    from asa.serve.given import lemmas_of, remembered, text_lemmas
 
-    script = speak(text, settings, given=given)
+    memory = tuple(given)
+    for earlier in before:
+        memory = remembered(memory, text_lemmas(earlier))
+    script, document = speak_analysed(text, settings, given=memory)
     speech, tracks = script.speech, script.tracks
     audio = speech.audio
     channels, channels_json = _rounded_channels(tracks.channels)
@@ -130,6 +145,7 @@ def sentence_job(
         "channels": channels,
         "channels_json": channels_json,
         "pcm": audio.astype("<i2").tobytes() if audio is not None else None,
+        "lemmas": lemmas_of(document),
     }
 
 

@@ -309,18 +309,45 @@ def test_sentence_spans_are_the_sentences_of_the_analysis():
         assert sentence_spans(text) == [(s.start, s.end) for s in analyze(text).sentences]
 
 
-def test_given_lemmas_carry_first_mentions_across_sentences():
+def test_lemmas_are_remembered_in_order_of_last_mention_up_to_the_limit():
     from asa.lexical import analyze
-    from asa.serve.stream import given_lemmas
+    from asa.serve.given import remembered, text_lemmas
 
-    before, after = given_lemmas(
-        ["I bought a red car.", "The car was red.", "Red cars are fast!"], given=frozenset({"buy"})
+    assert text_lemmas("I bought a red car. The car was red, and red cars are fast!") == (
+        "buy",
+        "red",
+        "car",
+        "fast",
     )
-    assert before == [{"buy"}, {"car", "red"}, {"car", "red"}]
-    assert after == {"buy", "car", "red", "fast"}
-    # What analyze makes of it: a content word mentioned before is given, others new.
-    words = {t.text: t.given for t in analyze("The car was fast.", given=before[1]).words}
+    memory = remembered(("buy", "car"), ["red", "buy"], limit=3)
+    assert memory == ("car", "red", "buy")  # buy said again: fresh again
+    assert remembered(memory, ["fast"], limit=3) == ("red", "buy", "fast")  # car forgotten
+    # One step or several: the same memory (a worker adds the lemmas of the sentence before
+    # its own when that one is still being spoken).
+    texts = ["I bought a red car.", "The car was red.", "Red cars are fast!", "Buy a boat."]
+    stepwise = ()
+    for text in texts:
+        stepwise = remembered(stepwise, text_lemmas(text), limit=3)
+    whole = remembered((), [lemma for text in texts for lemma in text_lemmas(text)], limit=3)
+    assert stepwise == whole == ("fast", "buy", "boat")
+    # What analyze makes of it: a content word remembered is given, others new.
+    words = {t.text: t.given for t in analyze("The car was fast.", given=("car",)).words}
     assert words["car"] is True and words["fast"] is False
+
+
+def test_a_sentence_job_adds_the_lemmas_of_the_texts_before_it():
+    from asa.serve.given import remembered, text_lemmas
+    from asa.serve.workers import sentence_job
+    from asa.settings import Settings
+
+    earlier = "The red car stopped near the old bridge."
+    settings = Settings(backend="espeak", seed=4)
+    text = "The old bridge shook, and the red car stopped."
+    told = sentence_job(text, settings, ("shake",), (earlier,))
+    known = sentence_job(text, settings, remembered(("shake",), text_lemmas(earlier)))
+    told.pop("channels"), known.pop("channels")  # arrays; their JSON text stays
+    assert told == known
+    assert told["lemmas"] == ("old", "bridge", "shook", "red", "car", "stop")
 
 
 _REPEATED = "The red car stopped near the old bridge, and the old bridge shook."
@@ -331,7 +358,7 @@ def test_words_of_earlier_utterances_are_given_in_later_ones(client, pool, read_
 
     import numpy as np
 
-    from asa.serve.stream import given_lemmas
+    from asa.serve.given import text_lemmas
     from asa.serve.workers import sentence_job
     from asa.settings import Settings
 
@@ -341,10 +368,10 @@ def test_words_of_earlier_utterances_are_given_in_later_ones(client, pool, read_
 
     # A connection seed whose second utterance comes out otherwise when its words are given
     # (with the shipped model given/new moves only the brows, so not every seed shows it).
-    _, given = given_lemmas([_REPEATED], given=frozenset())
+    given = text_lemmas(_REPEATED)
     for seed in range(300):
         second = int(np.random.default_rng(seed).integers(0, 2**63 - 1, size=2)[1])
-        with_given, alone = direct(second, given), direct(second, frozenset())
+        with_given, alone = direct(second, given), direct(second, ())
         if with_given["gestures"] != alone["gestures"]:
             break
     else:
@@ -369,17 +396,54 @@ def test_words_of_earlier_utterances_are_given_in_later_ones(client, pool, read_
     )
 
 
-def test_given_words_sent_whole_or_per_sentence_give_the_same_bytes(
-    client, read_until, monkeypatch
-):
-    # A connection with many lemmas sends each worker only those of its sentence; the
-    # speech must not depend on which way it went.
-    import asa.serve.stream
+def test_a_cancelled_utterance_leaves_its_words_given(client, read_until):
+    # Whatever was cancelled, and however far it had come, the next utterance is spoken as
+    # if the cancelled one had been spoken whole.
+    import numpy as np
 
-    texts = [THREE, _REPEATED + " " + THREE]
-    first = _session(client, read_until, 11, texts)
-    monkeypatch.setattr(asa.serve.stream, "_GIVEN_SENT_WHOLE", 0)
-    assert _session(client, read_until, 11, texts) == first
+    from asa.serve.given import text_lemmas
+    from asa.serve.workers import sentence_job
+    from asa.settings import Settings
+
+    story = "The city council met on Tuesday. " + _REPEATED + " Nobody expected that."
+    other = "Good evening to you all. It is late, I know. We will begin soon."  # 3 as well
+
+    def later_spoken(first, seed, *, cancel):
+        with client.websocket_connect("/stream") as ws:
+            ws.receive_json()
+            ws.send_json({"type": "config", "seed": seed})
+            read_until(ws, kinds=("configured",))
+            ws.send_json({"type": "speak", "text": first})
+            if cancel:
+                ws.send_json({"type": "cancel"})
+                read_until(ws, kinds=("cancelled",))
+            else:
+                read_until(ws)
+            ws.send_json({"type": "speak", "text": _REPEATED})
+            after = read_until(ws)
+        # The speech and motion, leaving out the clock and the numbering.
+        return [
+            (
+                m["text"],
+                [(g["type"], g["direction"], g["amplitude"]) for g in m["gestures"]],
+                m["tracks"]["channels"],
+                audio,
+            )
+            for m, audio in _sentences(after)
+        ]
+
+    # A connection seed whose later sentence comes out otherwise after the other story.
+    for seed in range(300):
+        draw = int(np.random.default_rng(seed).integers(0, 2**63 - 1, size=4)[3])
+        settings = Settings(backend="espeak", seed=draw)
+        after_story = sentence_job(_REPEATED, settings, text_lemmas(story))["channels_json"]
+        if sentence_job(_REPEATED, settings, text_lemmas(other))["channels_json"] != after_story:
+            break
+    else:
+        raise AssertionError("the words before changed nothing of that text in 300 seeds")
+    whole = later_spoken(story, seed, cancel=False)
+    assert later_spoken(story, seed, cancel=True) == whole
+    assert later_spoken(other, seed, cancel=False) != whole  # the test can tell
 
 
 def test_sentence_message_is_json_dumps_of_the_message_object():
