@@ -215,14 +215,24 @@ class MotionLayer:
         n_knots = math.floor(float(t.max()) / KNOT_SPACING) + 4
         # Row k holds knot k's draws for (pitch, yaw, roll): a knot depends on earlier rows only.
         noise = rng.standard_normal((n_knots + _ORDER - 1, len(CHANNELS)))
-        envelope = _envelope(t, self.fade)
-        for column, name in enumerate(CHANNELS):
-            motion = self.channels.get(name)
-            if motion is None or motion.sd == 0:
-                continue
-            scale = motion.sd * unit_scale(motion.corner)
-            knots = _knots(noise[:, column], motion.corner) * scale
-            out[name] = _spline(knots, t) * envelope
+        moving = [
+            (column, name, self.channels[name])
+            for column, name in enumerate(CHANNELS)
+            if name in self.channels and self.channels[name].sd != 0
+        ]
+        if not moving:
+            return out
+        # The channels stacked, one row each: every value is worked out by the same
+        # floating-point steps as one channel alone, in a third of the numpy calls. What
+        # depends on the frame times alone is made once per set of times.
+        corners = [motion.corner for _, _, motion in moving]
+        scales = np.array([[motion.sd * unit_scale(motion.corner)] for _, _, motion in moving])
+        knots = _knots([noise[:, column] for column, _, _ in moving], corners) * scales
+        terms = _frame_terms if t.size <= _CACHED_FRAMES else _frame_terms.__wrapped__
+        index, weights, envelope = terms(t.tobytes(), self.fade)
+        curves = _spline(knots, index, weights) * envelope
+        for row, (_, name, _) in enumerate(moving):
+            out[name] = curves[row]
         return out
 
 
@@ -279,6 +289,14 @@ def _cascade(corner: float) -> tuple[np.ndarray, np.ndarray]:
     return transition, covariance
 
 
+@functools.lru_cache(maxsize=256)
+def _cholesky(corner: float) -> np.ndarray:
+    # The factor that draws the stages' initial state from their stationary distribution.
+    factor = np.linalg.cholesky(_cascade(corner)[1])
+    factor.flags.writeable = False
+    return factor
+
+
 def _autocovariance(corner: float, lags: int) -> np.ndarray:
     # Unit-innovation autocovariance of the output x: gamma[k] = (A^k P)[2, 2].
     transition, covariance = _cascade(corner)
@@ -321,46 +339,69 @@ def unit_scale(corner: float) -> float:
     return 1.0 / math.sqrt(variance)
 
 
-def _scan(values: np.ndarray, r: float) -> np.ndarray:
-    # y[n] = r y[n-1] + values[n] with y[-1] = 0, as a prefix scan in log2(n) vectorised
-    # steps (Hillis & Steele): every weight r^d is in (0, 1], so no step loses precision.
+def _knots(noise: list[np.ndarray], corners: list[float]) -> np.ndarray:
+    """Knot values of the unit-innovation process of each corner, from its draws.
+
+    ``noise[k]`` holds corner ``k``'s draws (all of one length). The first three draws set
+    the stages' state before the first knot, from their stationary distribution; each
+    further draw is one knot's innovation. Returns an array of shape
+    ``(len(corners), len(noise[0]) - 2)``: per row, the state's output, then one knot per
+    innovation.
+    """
+    poles = np.array([[_pole(corner)] for corner in corners])
+    # (stage, row): each row's initial state, drawn as one channel's alone.
+    initial = np.stack(
+        [_cholesky(c) @ draws[:_ORDER] for draws, c in zip(noise, corners, strict=True)], axis=1
+    )
+    output = np.stack([draws[_ORDER - 1 :] for draws in noise])
+    for stage in range(_ORDER):
+        # The stage's state enters as its first output; the scan carries it forward.
+        output[:, 0] = initial[stage]
+        output = _scan(output, poles)
+    return output
+
+
+def _scan(values: np.ndarray, r) -> np.ndarray:
+    # y[n] = r y[n-1] + values[n] with y[-1] = 0 along the last axis (r: a float, or a
+    # column of one per row), as a prefix scan in log2(n) vectorised steps (Hillis &
+    # Steele): every weight r^d is in (0, 1], so no step loses precision.
     out = values.copy()
     power, step = r, 1
-    while step < len(out):
-        out[step:] = out[step:] + power * out[:-step]
-        power *= power
+    while step < out.shape[-1]:
+        out[..., step:] = out[..., step:] + power * out[..., :-step]
+        power = power * power
         step *= 2
     return out
 
 
-def _knots(noise: np.ndarray, corner: float) -> np.ndarray:
-    """Knot values of the unit-innovation process from ``len(noise)`` draws.
-
-    The first three draws set the stages' state before the first knot, from their
-    stationary distribution; each further draw is one knot's innovation. Returns
-    ``len(noise) - 2`` knots: the state's output, then one per innovation.
-    """
-    r = _pole(corner)
-    _, covariance = _cascade(corner)
-    initial = np.linalg.cholesky(covariance) @ noise[:_ORDER]
-    output = noise[_ORDER - 1 :].copy()
-    for stage in range(_ORDER):
-        # The stage's state enters as its first output; the scan carries it forward.
-        output[0] = initial[stage]
-        output = _scan(output, r)
-    return output
+#: Frame times up to this many (a few minutes of speech) have their terms kept for the next
+#: render; longer ones are worked out each time (64 of them would hold gigabytes).
+_CACHED_FRAMES = 8192
 
 
-def _spline(knots: np.ndarray, t: np.ndarray) -> np.ndarray:
-    # Knot k sits at time (k - 1) h, so interval i (times [i h, (i + 1) h)) reads knots i..i+3.
+@functools.lru_cache(maxsize=64)
+def _frame_terms(times: bytes, fade: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """What the layer's values at frame times (float64 bytes) need besides the knots: the
+    interval of each time, its four B-spline weights (shape (4, n)) and the fade envelope.
+    Read-only; a render asks for the same frame times as the one before."""
+    t = np.frombuffer(times, dtype=float)
     u = t / KNOT_SPACING
-    i = np.floor(u).astype(np.intp)
-    b = _basis(u - i)
+    index = np.floor(u).astype(np.intp)
+    weights = np.ascontiguousarray(_basis(u - index).T)
+    envelope = _envelope(t, fade)
+    for array in (index, weights, envelope):
+        array.flags.writeable = False
+    return index, weights, envelope
+
+
+def _spline(knots: np.ndarray, index: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    # Knot k sits at time (k - 1) h, so interval i (times [i h, (i + 1) h)) reads knots
+    # i..i+3; knots of shape (rows, n_knots) give values of shape (rows, len(index)).
     return (
-        b[:, 0] * knots[i]
-        + b[:, 1] * knots[i + 1]
-        + b[:, 2] * knots[i + 2]
-        + b[:, 3] * knots[i + 3]
+        weights[0] * knots[:, index]
+        + weights[1] * knots[:, index + 1]
+        + weights[2] * knots[:, index + 2]
+        + weights[3] * knots[:, index + 3]
     )
 
 
