@@ -6,6 +6,7 @@ This module holds the :class:`Tracks` container; rendering a timeline into track
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -13,7 +14,7 @@ import numpy as np
 
 from huge.errors import ParameterError
 from huge.gestures import CHANNELS
-from huge.limits import check_frames
+from huge.limits import check_frames, limit
 
 __all__ = ["Tracks"]
 
@@ -47,15 +48,20 @@ class Tracks:
         missing = [name for name in CHANNELS if name not in self.channels]
         if missing:
             raise ParameterError(f"tracks lack channel(s) {', '.join(missing)}")
-        for values in self.channels.values():
-            check_frames(len(values))
+        # One look at the limit for the longest channel; the first channel over it is named.
+        if not max(len(values) for values in self.channels.values()) <= limit("frames"):
+            for values in self.channels.values():
+                check_frames(len(values))
         arrays = {name: np.asarray(values, dtype=float) for name, values in self.channels.items()}
         lengths = {name: a.shape for name, a in arrays.items()}
         if len(set(lengths.values())) != 1 or any(len(s) != 1 for s in lengths.values()):
             raise ParameterError(f"track channels must be 1-D and of one length, got {lengths}")
-        for name, a in arrays.items():
-            if not np.all(np.isfinite(a)):
-                raise ParameterError(f"track channel {name!r} holds NaN or infinite values")
+        # One check over all channels (a sum is finite only if every value is); the loop
+        # finds the channel to name.
+        if not math.isfinite(sum(a.sum() for a in arrays.values())):
+            for name, a in arrays.items():
+                if not np.all(np.isfinite(a)):
+                    raise ParameterError(f"track channel {name!r} holds NaN or infinite values")
         object.__setattr__(self, "channels", arrays)
 
     @property

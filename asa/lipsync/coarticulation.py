@@ -153,10 +153,12 @@ def mouth_frames(phones: Sequence[Phone], *, fps: float, n_frames: int) -> dict[
         frames = slice(first, min(first + _BLOCK, n_frames))
         _blend(times[frames], starts, ends, kinds, out, weights, frames)
     _close_lips(phones, fps, out, weights)
+    # The viseme columns clipped in one call: the same values as one by one.
+    np.clip(weights, 0.0, 1.0, out=weights)
+    for name in MOUTH_CHANNELS:
+        np.clip(out[name], 0.0, 1.0, out=out[name])
     for v, name in enumerate(VISEME_CHANNELS):
         out[name] = weights[:, v]
-    for name in names:
-        np.clip(out[name], 0.0, 1.0, out=out[name])
     return out
 
 

@@ -13,6 +13,7 @@ The job functions at the top of this module run in the workers; they return plai
 from __future__ import annotations
 
 import asyncio
+import functools
 import io
 import json
 import logging
@@ -175,9 +176,16 @@ def _json_numbers(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         tie = np.abs(np.abs(scaled - np.trunc(scaled)) - 0.5) <= np.abs(scaled) * 2.0**-51
         slow = ~(np.abs(units) < _WHOLE_LIMIT * 10_000) | tie
     units = np.where(slow, 0.0, units).astype(np.int64)
-    whole, fraction = np.divmod(np.abs(units), 10_000)
-    texts = np.strings.add(_WHOLES[whole], _FRACTIONS[fraction])
-    texts = np.where(units < 0, np.strings.add(b"-", texts), texts)
+    # Zero is most values of a sentence's channels (the face and mouth at rest): "0.0".
+    texts = np.full(len(units), b"0.0", dtype="S9")
+    moving = np.flatnonzero(units)
+    if moving.size:
+        some = units[moving]
+        whole, fraction = np.divmod(np.abs(some), 10_000)
+        part = np.strings.add(_WHOLES[whole], _FRACTIONS[fraction]).astype("S9")
+        negative = some < 0
+        part[negative] = np.strings.add(b"-", part[negative])
+        texts[moving] = part
     # An integer over 10**4, both exact in binary, divides to the double nearest the
     # decimal: the value round() gives and float() reads from the text.
     rounded = units / 1e4 + 0.0
@@ -191,6 +199,12 @@ def _json_numbers(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return texts, rounded
 
 
+@functools.lru_cache(maxsize=256)
+def _json_name(name: str) -> str:
+    # The same few channel names in every sentence.
+    return json.dumps(name)
+
+
 def _rounded_channels(channels) -> tuple[dict[str, np.ndarray], str]:
     """Every channel rounded to 4 decimals, and the JSON object of their lists.
 
@@ -201,11 +215,19 @@ def _rounded_channels(channels) -> tuple[dict[str, np.ndarray], str]:
     lengths = [len(channels[name]) for name in names]
     values = np.concatenate([np.asarray(channels[name], dtype=float) for name in names])
     texts, rounded = _json_numbers(values)
+    # A channel at rest (most of the face and mouth, most of the time) is all "0.0".
+    if all(lengths):
+        moving = np.add.reduceat(rounded != 0, np.cumsum([0, *lengths[:-1]])).tolist()
+    else:
+        moving = [True] * len(names)
     pieces, arrays, at = [], {}, 0
-    for name, length in zip(names, lengths, strict=True):
+    for name, length, moves in zip(names, lengths, moving, strict=True):
         arrays[name] = rounded[at : at + length]
-        body = b",".join(texts[at : at + length].tolist()).decode("ascii")
-        pieces.append(f"{json.dumps(name)}:[{body}]")
+        if moves:
+            body = b",".join(texts[at : at + length].tolist()).decode("ascii")
+        else:
+            body = ",".join(["0.0"] * length)
+        pieces.append(f"{_json_name(name)}:[{body}]")
         at += length
     return arrays, "{" + ",".join(pieces) + "}"
 
