@@ -17,6 +17,7 @@ from __future__ import annotations
 import dataclasses
 import http
 import json
+import socket
 
 import h11
 from uvicorn.protocols.http.h11_impl import H11Protocol
@@ -92,7 +93,23 @@ class _JsonH11Protocol(H11Protocol):
         self.transport.close()
 
 
+#: Kernel send buffer of a WebSocket connection, bytes: a sentence's audio (about 300 KB
+#: for 7 s) and its JSON go to the kernel in one write, instead of in pieces, each waiting
+#: for the client to read the one before (the default buffer starts at 16 KB and grows
+#: with the connection's traffic).
+WEBSOCKET_SEND_BUFFER = 1 << 20
+
+
 class _JsonWebSocketProtocol(WebSocketsSansIOProtocol):
+    def connection_made(self, transport) -> None:
+        super().connection_made(transport)
+        sock = transport.get_extra_info("socket")
+        if sock is not None:
+            try:
+                sock.setsockopt(socket.SOL_SOCKET, socket.SO_SNDBUF, WEBSOCKET_SEND_BUFFER)
+            except OSError:
+                pass  # the system's buffer, which grows by itself
+
     def __init__(self, *args, **kwargs) -> None:
         super().__init__(*args, **kwargs)
         # Every refusal of a handshake by the websockets library (not a WebSocket request,

@@ -19,8 +19,9 @@ tracks, all times on the running clock) followed by one binary message of its 16
 PCM; ``done`` after an utterance's last sentence, ``cancelled`` after a cancel, ``error``
 (with an HTTP-like ``status``) for a bad message, after which the connection goes on. With
 pace ``realtime`` each sentence is sent when its time comes, followed by one ``frame``
-message per track frame at the track fps; a Live Link target gets the frames as Live Link
-Face packets at the same pace.
+message per track frame at the track fps (``pitch``, ``yaw``, ``roll``, and a ``channels``
+object with the face and mouth channels when the tracks have them); a Live Link target
+gets the frames as Live Link Face packets at the same pace.
 
 One connection is one speaker: a content word it has said once is given, not new, in the
 later sentences of that connection, as it would be in one text spoken whole, while its lemma
@@ -62,6 +63,7 @@ LOOKAHEAD = 2
 _CONFIG_FIELDS = {"type", "seed", "pace", "livelink", *SPEAK_FIELDS}
 _SPEAK_FIELDS = {"type", "text", *SPEAK_FIELDS}
 _LOG = logging.getLogger("asa.serve")
+_HEAD = ("pitch", "yaw", "roll")
 _timeout = getattr(asyncio, "timeout", None)
 # Texts up to this many characters are cut into sentences on the event loop (well under a
 # millisecond); longer ones in a thread, so that other connections' frames keep their pace.
@@ -666,23 +668,28 @@ class _Session:
                 channels = result["channels"]
                 # Live Link gets the rows of the Live Link Face take: head, face and mouth.
                 rows = frame_values(channels) if self.livelink is not None else None
+                # A frame message carries the head and, when the tracks have them, the face
+                # and mouth channels (values rounded as in the sentence message).
+                head = np.column_stack([channels[name] for name in _HEAD]).tolist()
+                others = [name for name in channels if name not in _HEAD]
+                rest = np.column_stack([channels[n] for n in others]).tolist() if others else []
                 for frame in range(len(channels["pitch"])):
                     time = start + frame / fps
                     await _sleep_until(loop, anchor + time)
-                    pose = {name: channels[name][frame] for name in ("pitch", "yaw", "roll")}
                     if self.livelink is not None and rows is not None:
                         self.livelink.send(rows[frame], time=time, fps=fps)
                     if realtime:
-                        await self.send(
-                            {
-                                "type": "frame",
-                                "utterance": number,
-                                "sequence": message.sequence,
-                                "frame": frame,
-                                "time": _r(time),
-                                **pose,
-                            }
-                        )
+                        update = {
+                            "type": "frame",
+                            "utterance": number,
+                            "sequence": message.sequence,
+                            "frame": frame,
+                            "time": _r(time),
+                            **dict(zip(_HEAD, head[frame], strict=True)),
+                        }
+                        if others:
+                            update["channels"] = dict(zip(others, rest[frame], strict=True))
+                        await self.send(update)
                 if realtime and last:
                     await self.send({"type": "done", "utterance": number, "end": _r(self.clock)})
             finally:

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import asyncio
 import functools
+import gc
 import io
 import json
 import logging
@@ -67,6 +68,10 @@ def _start_worker(model: str | None, backend: str) -> None:
         sentence_job("Ready.", Settings(model=model, backend=backend), (), ("Ready.",))
     except Exception:
         pass
+    # What the warm-up loaded (the tagger, the dictionaries, the model: some 30,000 objects,
+    # a 7 ms full collection) lives as long as the worker: the collector leaves it be.
+    gc.collect()
+    gc.freeze()
 
 
 def _r(value: float, decimals: int = 4) -> float:

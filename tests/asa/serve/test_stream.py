@@ -218,6 +218,15 @@ def test_realtime_pace_sends_frames_at_the_track_rate(client, read_until):
         assert [f["frame"] for f in own] == list(range(message["tracks"]["n_frames"]))
         assert own[0]["time"] == message["start"]
         assert own[1]["pitch"] == message["tracks"]["channels"]["pitch"][1]
+        # The face and mouth channels come along, as in the sentence message.
+        tracks = message["tracks"]["channels"]
+        assert "jaw_open" in tracks and "brow_raise" in tracks
+        for update in own[:5]:
+            assert update["channels"] == {
+                name: values[update["frame"]]
+                for name, values in tracks.items()
+                if name not in ("pitch", "yaw", "roll")
+            }
     # Paced: sending took about as long as the speech lasts.
     last_frame = frames[-1]["time"]
     assert elapsed >= last_frame - 0.1
