@@ -206,6 +206,12 @@ def main() -> None:
                 f"p99 {_ms(p99)} = {p99 / speak_time:.2f}x speak "
                 f"({median / synth_time:.2f}x / {p99 / synth_time:.2f}x synthesis)"
             )
+        synth_p99 = _percentile(times["synthesis"], 99)
+        print(
+            f"   synthesis alone in this process: p99 {_ms(synth_p99)} = "
+            f"{synth_p99 / synth_time:.2f}x its median (the machine's own noise: a p99 of the "
+            "server below that ratio cannot be asked for)"
+        )
         print("   expected (issue 20): median <= 1.3x, p99 <= 2x synthesis")
 
         result = asyncio.run(_clients(url, options.clients, options.utterances))

@@ -149,7 +149,6 @@ def sentence_message(result: dict[str, Any], *, start: float, **fields: Any) -> 
             "sample_rate": result["sample_rate"],
             "samples": len(result["pcm"]) // 2,
         }
-    channels = result["channels"]
     head = {
         "type": "sentence",
         **fields,
@@ -184,7 +183,7 @@ def sentence_message(result: dict[str, Any], *, start: float, **fields: Any) -> 
             for kind, direction, amplitude, s, e, peak in result["gestures"]
         ],
     }
-    tracks = _dumps({"fps": result["fps"], "start": _r(start), "n_frames": len(channels["pitch"])})
+    tracks = _dumps({"fps": result["fps"], "start": _r(start), "n_frames": result["n_frames"]})
     return (
         f'{_dumps(head)[:-1]},"tracks":{tracks[:-1]},"channels":{result["channels_json"]}}},'
         f'"audio":{_dumps(audio)}}}'
@@ -585,7 +584,9 @@ class _Session:
                         settings = utterance.settings.replace(seed=utterance.seeds[submitted])
                         # The sentences still being synthesized: the worker adds their lemmas.
                         before = tuple(t for _, t in chunks[utterance.remembered : submitted])
-                        job = self.pool.submit(sentence_job, text, settings, self.given, before)
+                        job = self.pool.submit(
+                            sentence_job, text, settings, self.given, before, self._frames()
+                        )
                         futures.append(asyncio.wrap_future(job))
                     except Busy as busy:
                         if futures:
@@ -612,6 +613,10 @@ class _Session:
             for future in futures:
                 future.cancel()
             self.waiting_sentences = max(0, self.waiting_sentences - (count - produced))
+
+    def _frames(self) -> bool:
+        # Whether this connection plays frames (and so needs the channels as arrays).
+        return self.pace == "realtime" or self.livelink is not None
 
     def _message(self, utterance: _Utterance, index: int, result: dict) -> _Sentence:
         offset, text = utterance.chunks[index]

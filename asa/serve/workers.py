@@ -103,13 +103,17 @@ def sentence_job(
     settings: Settings,
     given: Iterable[str] = (),
     before: tuple[str, ...] = (),
+    frames: bool = True,
 ) -> dict[str, Any]:
     """Speak one sentence with ``settings`` (its seed included); runs in a worker.
 
     ``given`` holds the lemmas the speaker mentioned before, least recently mentioned first
     (their words are given, not new: :mod:`asa.serve.given`), and ``before`` the texts
     spoken after those and just before this one (the sentence still being synthesized when
-    this one was queued): their lemmas are remembered here, in order, first.
+    this one was queued): their lemmas are remembered here, in order, first. ``frames``
+    False leaves the rounded arrays out (``channels`` None): a client served as soon as
+    ready needs only their JSON, and the arrays are most of the time a result spends in
+    pickling.
 
     The tracks are rounded and written as JSON here, in the worker, with numpy: the event
     loop only splices that text into the sentence's message (see
@@ -120,8 +124,9 @@ def sentence_job(
     dict
         ``duration`` (s), ``sample_rate``, ``text`` (as shown: markup taken out), ``words``
         (spans in ``text``), ``phonemes``, ``gestures`` (times in seconds from the start of
-        this sentence), ``fps``, ``channels`` (name -> values in degrees or weights, rounded
-        to 4 decimals, a float array per channel), ``channels_json`` (the JSON object of
+        this sentence), ``fps``, ``n_frames``, ``channels`` (name -> values in degrees or
+        weights, rounded to 4 decimals, a float array per channel; None unless ``frames``),
+        ``channels_json`` (the JSON object of
         those lists, as ``json.dumps`` writes it with no spaces), ``pcm`` (16-bit
         little-endian mono samples, or None) and ``lemmas`` (:func:`asa.serve.given.lemmas_of`
         the sentence: what it leaves given).
@@ -148,7 +153,8 @@ def sentence_job(
             for g in script.timeline.gestures
         ],
         "fps": float(tracks.fps),
-        "channels": channels,
+        "n_frames": tracks.n_frames,
+        "channels": channels if frames else None,
         "channels_json": channels_json,
         "pcm": audio.astype("<i2").tobytes() if audio is not None else None,
         "lemmas": lemmas_of(document),

@@ -475,6 +475,7 @@ def test_sentence_message_is_json_dumps_of_the_message_object():
         "phonemes": [("s", 0.0, 0.02, 0, 0), ("eI", 0.02, 0.05, 0, 1)],
         "gestures": [("nod", "up-down", 1.5, 0.01, 0.09, 0.04)],
         "fps": 25.0,
+        "n_frames": 3,
         "channels": channels,
         "channels_json": channels_json,
         "pcm": b"\0\0" * 2646,
