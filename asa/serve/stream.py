@@ -585,7 +585,13 @@ class _Session:
                         # The sentences still being synthesized: the worker adds their lemmas.
                         before = tuple(t for _, t in chunks[utterance.remembered : submitted])
                         job = self.pool.submit(
-                            sentence_job, text, settings, self.given, before, self._frames()
+                            sentence_job,
+                            text,
+                            settings,
+                            self.given,
+                            before,
+                            self._frames(),
+                            self._written(utterance, submitted),
                         )
                         futures.append(asyncio.wrap_future(job))
                     except Busy as busy:
@@ -618,19 +624,33 @@ class _Session:
         # Whether this connection plays frames (and so needs the channels as arrays).
         return self.pace == "realtime" or self.livelink is not None
 
-    def _message(self, utterance: _Utterance, index: int, result: dict) -> _Sentence:
+    def _fields(self, utterance: _Utterance, index: int) -> dict[str, Any]:
+        # The message's first fields, were sentence ``index`` the next one sent.
         offset, text = utterance.chunks[index]
+        return {
+            "utterance": utterance.number,
+            "index": index,
+            "sequence": self.sequence + 1,
+            "char_start": offset,
+            "char_end": offset + len(text),
+        }
+
+    def _written(self, utterance: _Utterance, index: int) -> tuple[float, dict] | None:
+        """What a worker needs to write sentence ``index``'s message itself, when that is
+        known as it is queued: sent as soon as ready, with no sentence before it still
+        being spoken (its start is the clock now)."""
+        if self.pace != "asap" or index != utterance.remembered:
+            return None
+        return self.clock, self._fields(utterance, index)
+
+    def _message(self, utterance: _Utterance, index: int, result: dict) -> _Sentence:
+        start, fields = self.clock, self._fields(utterance, index)
+        written = result.get("message")
+        if written is not None and (start, fields) == result["written"]:
+            message = written  # the worker wrote it, and nothing has changed since
+        else:
+            message = sentence_message(result, start=start, **fields)
         self.sequence += 1
-        start = self.clock
-        message = sentence_message(
-            result,
-            start=self.clock,
-            utterance=utterance.number,
-            index=index,
-            sequence=self.sequence,
-            char_start=offset,
-            char_end=offset + len(text),
-        )
         self.clock += result["duration"]
         return _Sentence(message, start, self.sequence)
 

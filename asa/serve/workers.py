@@ -65,7 +65,9 @@ def _start_worker(model: str | None, backend: str) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     # Load the model, the tagger and the speech engine before the first request needs them.
     try:
-        sentence_job("Ready.", Settings(model=model, backend=backend), (), ("Ready.",))
+        sentence_job(
+            "Ready.", Settings(model=model, backend=backend), (), ("Ready.",), True, (0, {})
+        )
     except Exception:
         pass
     # What the warm-up loaded (the tagger, the dictionaries, the model: some 30,000 objects,
@@ -104,6 +106,7 @@ def sentence_job(
     given: Iterable[str] = (),
     before: tuple[str, ...] = (),
     frames: bool = True,
+    written: tuple[float, dict] | None = None,
 ) -> dict[str, Any]:
     """Speak one sentence with ``settings`` (its seed included); runs in a worker.
 
@@ -113,7 +116,10 @@ def sentence_job(
     this one was queued): their lemmas are remembered here, in order, first. ``frames``
     False leaves the rounded arrays out (``channels`` None): a client served as soon as
     ready needs only their JSON, and the arrays are most of the time a result spends in
-    pickling.
+    pickling. ``written``, ``(start, fields)``, asks for the sentence's message too,
+    :func:`asa.serve.stream.sentence_message` of the result with those arguments: it comes
+    as ``message`` (with ``written`` as it was given), and the words, phonemes and
+    gestures, which only the message needs, as None.
 
     The tracks are rounded and written as JSON here, in the worker, with numpy: the event
     loop only splices that text into the sentence's message (see
@@ -141,7 +147,7 @@ def sentence_job(
     speech, tracks = script.speech, script.tracks
     audio = speech.audio
     channels, channels_json = _rounded_channels(tracks.channels)
-    return {
+    result = {
         "duration": float(speech.duration),
         "sample_rate": speech.sample_rate if audio is not None else None,
         "backend": speech.backend,
@@ -159,6 +165,14 @@ def sentence_job(
         "pcm": audio.astype("<i2").tobytes() if audio is not None else None,
         "lemmas": lemmas_of(document),
     }
+    if written is not None:
+        from asa.serve.stream import sentence_message
+
+        start, fields = written
+        result["message"] = sentence_message(result, start=start, **fields)
+        result["written"] = written
+        result["words"] = result["phonemes"] = result["gestures"] = None
+    return result
 
 
 # JSON text of the fractions .0000 to .9999 (trailing zeros dropped, one digit kept) and of

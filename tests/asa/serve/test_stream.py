@@ -523,3 +523,21 @@ def test_sentence_message_is_json_dumps_of_the_message_object():
         "audio": {"encoding": "pcm_s16le", "channels": 1, "sample_rate": 22050, "samples": 2646},
     }
     assert text == json.dumps(expected, ensure_ascii=False, separators=(",", ":"))
+
+
+def test_a_worker_writes_the_message_the_stream_would():
+    # Sent as soon as ready with nothing before it in flight, a sentence's message is
+    # written by its worker; it must be the text the event loop writes of the result.
+    from asa.serve.stream import sentence_message
+    from asa.serve.workers import sentence_job
+    from asa.settings import Settings
+
+    text = "Nobody, and I mean *nobody*, saw it coming."
+    settings = Settings(backend="espeak", seed=8)
+    fields = {"utterance": 3, "index": 0, "sequence": 7, "char_start": 4, "char_end": 48}
+    plain = sentence_job(text, settings)
+    told = sentence_job(text, settings, (), (), False, (2.50001, fields))
+    assert told["message"] == sentence_message(plain, start=2.50001, **fields)
+    assert told["written"] == (2.50001, fields)
+    assert told["words"] is None and told["channels"] is None
+    assert told["pcm"] == plain["pcm"] and told["lemmas"] == plain["lemmas"]
