@@ -18,6 +18,7 @@ Every error is JSON ``{"error": message, "status": code}`` with a 4xx status (50
 from __future__ import annotations
 
 import asyncio
+import gc
 import hmac
 import json
 import logging
@@ -277,9 +278,14 @@ def create_app(config: ServerConfig | None = None, *, pool: WorkerPool | None = 
             )
             await asyncio.to_thread(pool.start)
         app.state.pool = pool
-        from asa.lexical import analyze
+        from asa.serve.stream import sentence_chunks
 
-        analyze("Ready.")  # the tagger, for cutting texts into sentences
+        sentence_chunks("Ready. Go.")  # the sentence splitter (the workers tag, not this)
+        if owned:
+            # What is loaded now lives as long as the server: out of the collector's way,
+            # whose full collections would otherwise walk it (20 ms seen mid-request).
+            gc.collect()
+            gc.freeze()
         try:
             yield
         finally:
