@@ -12,7 +12,9 @@ its worker processes. Three measurements, each printed:
    ``speak()`` of the same sentence take in this process, measured just before each send.
    The issue's expectation is against synthesis: median at most 1.3x and p99 at most 2x
    that time; the ratio to ``speak()`` shows what the server itself adds. Times are
-   stamped when a message arrives, before the client parses it.
+   stamped when a message arrives, before the client parses it. The p99 of the in-process
+   synthesis over its median is printed too: the machine's own noise, which a server's
+   p99 ratio cannot be expected to beat.
 2. ``--clients`` concurrent WebSocket clients x ``--utterances`` utterances each, with
    ``--workers`` workers: sentences per second, p50/p99 latency (send -> audio received),
    errors.
