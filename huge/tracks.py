@@ -6,7 +6,6 @@ This module holds the :class:`Tracks` container; rendering a timeline into track
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -56,9 +55,8 @@ class Tracks:
         lengths = {name: a.shape for name, a in arrays.items()}
         if len(set(lengths.values())) != 1 or any(len(s) != 1 for s in lengths.values()):
             raise ParameterError(f"track channels must be 1-D and of one length, got {lengths}")
-        # One check over all channels (a sum is finite only if every value is); the loop
-        # finds the channel to name.
-        if not math.isfinite(sum(a.sum() for a in arrays.values())):
+        # One check over all channels; the loop finds the channel to name.
+        if not np.isfinite(np.concatenate(list(arrays.values()))).all():
             for name, a in arrays.items():
                 if not np.all(np.isfinite(a)):
                     raise ParameterError(f"track channel {name!r} holds NaN or infinite values")
