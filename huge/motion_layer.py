@@ -375,11 +375,11 @@ def _scan(values: np.ndarray, r) -> np.ndarray:
 
 
 #: Frame times up to this many (a few minutes of speech) have their terms kept for the next
-#: render; longer ones are worked out each time (64 of them would hold gigabytes).
+#: render (32 sets at most, some 15 MB); longer ones are worked out each time.
 _CACHED_FRAMES = 8192
 
 
-@functools.lru_cache(maxsize=64)
+@functools.lru_cache(maxsize=32)
 def _frame_terms(times: bytes, fade: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """What the layer's values at frame times (float64 bytes) need besides the knots: the
     interval of each time, its four B-spline weights (shape (4, n)) and the fade envelope.
