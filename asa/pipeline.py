@@ -9,28 +9,30 @@ and spoken words (:func:`asa.lexical.analyze.segment`) start the synthesis, and 
 (:func:`asa.lexical.analyze.analyze_segmented`) runs while espeak speaks, in another process
 for a long text (:func:`asa.speech.start_synthesis`). The result is the same as analysing
 first and speaking after.
+
+Importing this module costs only what the speech needs to start (the segmentation and the
+espeak backend, no numpy): the modules of the later stages are imported by :func:`speak`
+once the synthesis has started, while a helping process speaks, and by :func:`rerender`.
+A whole `asa speak` thus starts speaking before numpy and more than half of its import time
+(``tests/asa/test_speak_imports.py`` checks what is loaded when the speech starts).
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import replace
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 import asa
-from asa.inducement import text_inducements
 from asa.lexical.analyze import analyze_segmented, segment
-from asa.lexical.document import Document
-from asa.lipsync import has_mouth, with_mouth
-from asa.motion import KEEP_OFFSET, induce_rate, quickened, recorded_tracks, render_tracks
-from asa.script import Script
 from asa.settings import Settings, check_fps, load_gesture_model
 from asa.speech import start_synthesis
 from asa.speech.types import Speech, TimedWord
-from huge.face import with_face
 from huge.limits import check_duration
-from huge.sync import synchronize
+
+if TYPE_CHECKING:
+    from asa.lexical.document import Document
+    from asa.script import Script
 
 __all__ = ["check_fps", "rerender", "speak", "speak_analysed"]
 
@@ -53,14 +55,28 @@ FACE_STREAM = 18
 
 
 def speak(
-    text: str, settings: Settings | None = None, *, given: Iterable[str] = (), **changes
+    text: str,
+    settings: Settings | None = None,
+    *,
+    given: Iterable[str] = (),
+    meanwhile: Callable[[], object] | None = None,
+    frames: bool = True,
+    **changes,
 ) -> Script:
     """Give ``text`` speech and head gestures (:func:`speak_analysed`, the script alone)."""
-    return speak_analysed(text, settings, given=given, **changes)[0]
+    return speak_analysed(
+        text, settings, given=given, meanwhile=meanwhile, frames=frames, **changes
+    )[0]
 
 
 def speak_analysed(
-    text: str, settings: Settings | None = None, *, given: Iterable[str] = (), **changes
+    text: str,
+    settings: Settings | None = None,
+    *,
+    given: Iterable[str] = (),
+    meanwhile: Callable[[], object] | None = None,
+    frames: bool = True,
+    **changes,
 ) -> tuple[Script, Document]:
     """Give ``text`` speech and head gestures; also return the text's analysis.
 
@@ -74,6 +90,14 @@ def speak_analysed(
     given : iterable of str
         Lemmas the speaker has already mentioned before this text (``Token.norm`` of its
         content words, :func:`asa.lexical.analyze`): their words are given, not new.
+    meanwhile : callable or None
+        Called with no arguments once the synthesis has started, before its speech is
+        awaited: work of the caller's to overlap with it (``asa speak`` imports the writers
+        of its outputs there). What it raises ends the synthesis and propagates.
+    frames : bool
+        False leaves the tracks unrendered, for writers that write no frames (those whose
+        :attr:`asa.formats.Format.frames` is False): the script's tracks then have no
+        frames, only the head channels and, where lip sync is on, the mouth's.
     **changes
         Fields of :class:`~asa.settings.Settings` to change (``speak(text, seed=1)``).
 
@@ -113,10 +137,22 @@ def speak_analysed(
         load_gesture_model(settings.model)
         raise
     with synthesis:
-        # While espeak speaks: the model, the rest of the analysis.
+        # While espeak speaks: the code of the later stages, the model, the rest of the
+        # analysis.
+        import numpy as np
+
+        from asa.inducement import text_inducements
+        from asa.lipsync import with_mouth
+        from asa.motion import KEEP_OFFSET, induce_rate, quickened, render_tracks
+        from asa.script import Script
+        from huge.face import with_face
+        from huge.sync import synchronize
+
         gesture_model = load_gesture_model(settings.model)
         document = analyze_segmented(segmented, given=given)
         rng = np.random.default_rng(settings.seed)
+        if meanwhile is not None:
+            meanwhile()
         speech = synthesis.speech()
     check_duration(speech.duration, what=f"the {speech.backend} speech")
     inducements = text_inducements(document, speech)
@@ -141,15 +177,33 @@ def speak_analysed(
             expressivity=settings.expressivity,
             rules=gesture_model.face_rules,
         )
-    tracks = render_tracks(timeline, speech, **_motion(settings, gesture_model))
-    if settings.mouth:
-        tracks = with_mouth(tracks, speech)  # lip sync
+    if not frames:
+        tracks = _frameless(settings, speech)
+    else:
+        tracks = render_tracks(timeline, speech, **_motion(settings, gesture_model))
+        if settings.mouth:
+            tracks = with_mouth(tracks, speech)  # lip sync
     meta = {
         "generator": f"asa {asa.__version__}",
         **settings.meta(backend=speech.backend, model_name=gesture_model.name),
     }
     script = Script(speech=_shown(speech, document), timeline=timeline, tracks=tracks, meta=meta)
     return script, document
+
+
+def _frameless(settings: Settings, speech: Speech):
+    """The tracks of ``speak(frames=False)``: no frames, but the channels that tell a
+    writer whether the script has lip sync (those :func:`asa.lipsync.with_mouth` adds)."""
+    import numpy as np
+
+    from asa.lipsync import MOUTH_CHANNELS, VISEME_CHANNELS
+    from huge.gestures import CHANNELS
+    from huge.tracks import Tracks
+
+    names = list(CHANNELS)
+    if settings.mouth and speech.phonemes:
+        names += [*MOUTH_CHANNELS, *VISEME_CHANNELS]
+    return Tracks(fps=settings.track_fps, channels={name: np.zeros(0) for name in names})
 
 
 def _motion(settings: Settings, gesture_model) -> dict:
@@ -209,10 +263,14 @@ def rerender(script: Script, *, fps: float, model=None) -> Script:
 
 
 def _rerendered(script: Script, fps: float, model):
+    from asa.motion import recorded_tracks
+
     # As the readers of formats without tracks render: the settings the meta records.
     return recorded_tracks(script.timeline, script.speech, script.meta, fps=fps, model=model)
 
 
 def _with_mouth_of(script: Script, tracks):
+    from asa.lipsync import has_mouth, with_mouth
+
     # A script with lip sync keeps it, rendered anew from its phonemes as speak() does.
     return with_mouth(tracks, script.speech) if has_mouth(script.tracks) else tracks

@@ -92,6 +92,19 @@ class _CommandParser(_Parser):
         return super().format_help()
 
 
+#: The variables a user sets to choose how many threads numpy's BLAS (OpenBLAS) runs.
+BLAS_THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS", "OMP_NUM_THREADS")
+
+
+def _single_threaded_blas() -> None:
+    # Before any command imports numpy. The matrices here are small, and OpenBLAS starts
+    # one thread per core when numpy loads, which then spin ~0.1 s of a core each: on a
+    # 2-core machine, the core on which espeak's helping copy speaks (`asa speak`). Workers
+    # (asa batch, asa serve) inherit the setting, and would otherwise run a pool each.
+    if not any(os.environ.get(name) for name in BLAS_THREAD_VARIABLES):
+        os.environ["OPENBLAS_NUM_THREADS"] = "1"
+
+
 def _show_warning(prog: str, message, category, filename, lineno, file=None, line=None) -> None:
     # A warning reaches the user as one line, like an error, not as a source location.
     print(f"{prog}: warning: {_one_line(message)}", file=sys.stderr)
@@ -117,23 +130,47 @@ def run_commands(
         The package whose modules are the subcommands.
     argv : sequence of str or None
         Arguments without the program name; None reads ``sys.argv``, as the program does:
-        then the process ends after this returns, and the objects left are frozen
-        (:func:`gc.freeze`) so that the interpreter's exit skips the collector's passes
-        over them (25 ms of an `asa speak`; everything the command wrote is closed by then).
+        then the process ends here once the command has run, with its exit status, as the
+        interpreter's exit would end it but without tearing down every module and object
+        (:func:`_end_process`: 7 ms of an `asa speak`). The program also runs numpy's BLAS
+        in one thread (``OPENBLAS_NUM_THREADS=1``) unless the environment names a thread
+        count (:data:`BLAS_THREAD_VARIABLES`).
     user_errors : tuple of exception types
         Errors caused by bad input: printed as one line on stderr, exit status 2.
 
     Returns
     -------
     int
-        The exit status.
+        The exit status (with ``argv`` None, only if the standard streams could not be
+        flushed: the interpreter's exit then reports it as usual).
     """
+    if argv is None:
+        _single_threaded_blas()
+        # The commands' modules and their options are imported next, and nearly nothing
+        # of that is garbage: no collector passes over it (2-3 ms). On again for the command.
+        collecting = gc.isenabled()
+        gc.disable()
     parser = _Parser(prog=prog, description=description)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_CommandParser)
     sub.required = True
     for name, module in _discover(package).items():
         sub.add_parser(name, help=module.HELP, description=module.HELP, module=module)
     args = parser.parse_args(argv)
+    if argv is None and collecting:
+        gc.enable()
+    try:
+        status = _run(args, prog=prog, user_errors=user_errors)
+    finally:
+        if argv is None:
+            # Should the exit below not happen, the interpreter's exit skips the
+            # collector's passes over what is left (everything written is closed by now).
+            gc.freeze()
+    if argv is None:
+        _end_process(status)
+    return status
+
+
+def _run(args, *, prog: str, user_errors: tuple[type[BaseException], ...]) -> int:
     try:
         with warnings.catch_warnings():
             warnings.showwarning = functools.partial(_show_warning, prog)
@@ -157,9 +194,32 @@ def run_commands(
     except KeyboardInterrupt:
         print(f"{prog}: interrupted", file=sys.stderr)
         return 130
-    finally:
-        if argv is None:
-            gc.freeze()
+
+
+def _end_process(status: int) -> None:
+    """End the program with ``status``: the interpreter's exit, less its teardown.
+
+    What that exit does for a program is done here, in its order, by the functions the
+    interpreter's exit calls: the threads' shutdown (``threading._shutdown``: the handlers
+    registered for it, such as a thread pool's, then a wait for the non-daemon threads), the
+    exit handlers (:mod:`atexit`: a private espeak data folder's removal, multiprocessing's
+    clean-up...) and the flushing of the standard streams; then the process ends
+    (:func:`os._exit`). Skipped is the destruction of every module and object one by one,
+    which frees nothing the system would not free at once. Returns, without ending anything,
+    when a stream cannot be flushed (a closed pipe), so that the interpreter's own exit
+    reports it (both functions above do nothing when called again).
+    """
+    import atexit
+    import threading
+
+    threading._shutdown()
+    atexit._run_exitfuncs()  # and forgets them: a return here does not run them twice
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except (OSError, ValueError):
+        return
+    os._exit(status)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

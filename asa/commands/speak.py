@@ -27,11 +27,28 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
+    # One text's speak allocates millions of objects and frees all but about a thousand by
+    # reference counting; the cyclic collector's hundred passes over them cost 15-25 ms of
+    # the command (a third of that before the speech starts). It is off while the command
+    # runs, and as it was after.
+    import gc
+
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        return _speak(args)
+    finally:
+        if collecting:
+            gc.enable()
+
+
+def _speak(args) -> int:
     from pathlib import Path
 
     from asa.commands._options import settings_from_arguments
     from asa.commands._outputs import check_distinct, plan_output, write_outputs
     from asa.errors import ParameterError
+    from asa.formats import FORMATS
     from asa.pipeline import speak
     from asa.textinput import read_text
 
@@ -51,7 +68,9 @@ def run(args) -> int:
         outputs.append(plan_output(args.wav, format="wav", settings=settings))
     check_distinct(outputs)
     text = read_text(args.text, file=args.file)
-    script = speak(text, settings)
+    # Tracks are rendered only for a format that writes their frames.
+    frames = any(FORMATS[output.format].frames for output in outputs)
+    script = speak(text, settings, meanwhile=lambda: _load_writers(outputs), frames=frames)
     if script.speech.audio is None and any(o.format == "wav" for o in outputs):
         raise ParameterError(
             f"--wav needs audio, but the {script.speech.backend!r} timing has none; "
@@ -59,3 +78,14 @@ def run(args) -> int:
         )
     write_outputs(script, outputs)
     return 0
+
+
+def _load_writers(outputs) -> None:
+    # While espeak speaks (asa.pipeline.speak's meanwhile): the writers' modules (lxml for
+    # BML...) load then rather than after the speech, when every millisecond is waited for.
+    from asa.formats import FORMATS
+
+    for output in outputs:
+        resolve = getattr(FORMATS[output.format].writer, "resolve", None)
+        if resolve is not None:  # a Deferred: the built-in formats' writers
+            resolve()

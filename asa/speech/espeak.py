@@ -29,9 +29,7 @@ from __future__ import annotations
 import atexit
 import bisect
 import ctypes
-import ctypes.util
 import functools
-import hashlib
 import marshal
 import mmap
 import os
@@ -43,11 +41,10 @@ import sys
 import tempfile
 import threading
 import warnings
+import zlib
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
-
-import numpy as np
 
 from asa.errors import ParameterError, SpeechBackendError
 from asa.lexical import SpokenWord
@@ -206,7 +203,7 @@ def _overlay_data(data: str) -> tuple[str, bool]:
 
 
 #: Bumped when what an overlay holds changes, so that older overlays are not reused.
-_OVERLAY_FORMAT = 1
+_OVERLAY_FORMAT = 2
 _OVERLAY_DONE = ".asa-overlay-complete"
 
 
@@ -227,7 +224,7 @@ def _build_overlay(data: str, root: str) -> None:
     )
 
 
-def _overlay_key(data: str) -> str:
+def _overlay_description(data: str) -> bytes:
     # What the overlay's links depend on: the data folder and the names it holds (the links
     # follow the files, so new contents need no new overlay; new or removed names do).
     parts = [str(_OVERLAY_FORMAT), os.path.realpath(data), _STEADY, _STEADY_LINES]
@@ -235,7 +232,19 @@ def _overlay_key(data: str) -> str:
         with os.scandir(folder) as entries:
             parts.extend(sorted(entry.name for entry in entries))
         parts.append("/")
-    return hashlib.sha256("\0".join(parts).encode("utf-8", "surrogateescape")).hexdigest()[:16]
+    return "\0".join(parts).encode("utf-8", "surrogateescape")
+
+
+def _key_of(description: bytes) -> str:
+    # A short name, not a proof: the overlay keeps its whole description, and one whose
+    # description differs is not used (_shared_overlay). CRC-32 rather than a hash of
+    # hashlib, whose OpenSSL would load before the speech of every `asa speak` starts.
+    return f"{zlib.crc32(description):08x}{len(description):x}"
+
+
+def _overlay_key(data: str) -> str:
+    """The part of the name of ``data``'s kept overlay that depends on ``data``."""
+    return _key_of(_overlay_description(data))
 
 
 def _is_own_folder(path: str) -> bool:
@@ -259,7 +268,8 @@ def _shared_overlay(data: str) -> str | None:
     if not hasattr(os, "getuid"):
         return None
     try:
-        key = _overlay_key(data)
+        description = _overlay_description(data)
+        key = _key_of(description)
         folder = os.path.join(tempfile.gettempdir(), f"asa-espeak-{os.getuid()}-{key}")
         root = os.path.join(folder, "espeak-ng-data")
         if len(root) > _MAX_DATA_PATH:
@@ -269,11 +279,12 @@ def _shared_overlay(data: str) -> str | None:
             building = tempfile.mkdtemp(prefix=f"asa-espeak-{os.getuid()}-{key}.", dir=None)
             try:
                 _build_overlay(data, os.path.join(building, "espeak-ng-data"))
-                Path(building, _OVERLAY_DONE).touch()
+                Path(building, _OVERLAY_DONE).write_bytes(description)
                 os.rename(building, folder)
             except OSError:
                 shutil.rmtree(building, ignore_errors=True)  # another process was first
-        if _is_own_folder(folder) and os.path.isfile(os.path.join(folder, _OVERLAY_DONE)):
+        # Complete, and of this description (not another one with the same short name).
+        if _is_own_folder(folder) and Path(folder, _OVERLAY_DONE).read_bytes() == description:
             return root
     except OSError:
         pass
@@ -288,12 +299,37 @@ def _link_entries(source: str, folder: str, *, but: str = "", files_only: bool =
                 os.symlink(entry.path, os.path.join(folder, entry.name))
 
 
+def _find_system_library() -> str | None:
+    import ctypes.util  # it imports subprocess: only for a library other than the bundled one
+
+    return ctypes.util.find_library("espeak-ng")
+
+
+def _bundled_on_linux() -> tuple[str, str] | None:
+    """The library and data of the ``espeakng-loader`` wheel on Linux, found without
+    importing it (its import loads :mod:`platform`, before the speech of `asa speak` can
+    start); None elsewhere or where its folder is not laid out as its ``get_library_path``
+    and ``get_data_path`` say (``libespeak-ng.so`` and ``espeak-ng-data`` beside it)."""
+    import importlib.util
+
+    if not sys.platform.startswith("linux"):
+        return None
+    spec = importlib.util.find_spec("espeakng_loader")
+    if spec is None or not spec.submodule_search_locations:
+        return None
+    folder = Path(next(iter(spec.submodule_search_locations)))
+    library, data = folder / "libespeak-ng.so", folder / "espeak-ng-data"
+    if not (library.is_file() and data.is_dir()):
+        return None
+    return str(library), str(data)
+
+
 def _locate() -> tuple[str, str | None, str]:
     """(library file, data folder or None for the library's own, description)."""
     wanted = os.environ.get("ASA_ESPEAK_LIBRARY", "").strip()
     if wanted and wanted != "bundled":
         if wanted == "system":
-            found = ctypes.util.find_library("espeak-ng")
+            found = _find_system_library()
             if found is None:
                 raise SpeechBackendError(
                     "espeak: ASA_ESPEAK_LIBRARY=system but no system libespeak-ng was found: "
@@ -306,10 +342,13 @@ def _locate() -> tuple[str, str | None, str]:
                 "libespeak-ng, 'system' or 'bundled'"
             )
         return wanted, None, f"library {wanted}"
+    bundled = _bundled_on_linux()
+    if bundled is not None:
+        return *bundled, f"bundled library {bundled[0]}"
     try:
         import espeakng_loader
     except ImportError:
-        found = ctypes.util.find_library("espeak-ng")
+        found = _find_system_library()
         if found is None:
             raise SpeechBackendError(
                 "espeak: cannot load libespeak-ng: pip install espeakng-loader "
@@ -537,8 +576,13 @@ class _Engine:
             self._phoneme_counts[key] = count
         return count
 
-    def synth(self, text: str) -> tuple[np.ndarray, list[tuple[int, int, int, str]]]:
-        """Audio samples and (type, 1-based char position, sample, symbol) phoneme events."""
+    def synth(self, text: str) -> tuple[bytearray, list[tuple[int, int, int, str]]]:
+        """Audio samples (16-bit, the machine's byte order) and (type, 1-based char position,
+        sample, symbol) phoneme events.
+
+        The samples stay bytes: the helping copy of :class:`Synthesis` writes them out as they
+        are, and never needs numpy (which the parent imports while the copy speaks).
+        """
         self._samples = bytearray()
         self._events = []
         # Set every time: another user of the library (pyttsx3) may have replaced it.
@@ -560,9 +604,7 @@ class _Engine:
             raise error
         if status != 0:
             raise SpeechBackendError(f"espeak: synthesis failed with status {status}")
-        # Writable (a bytearray's), and no copy where int16 is little-endian already.
-        audio = np.frombuffer(self._samples, dtype="<i2").astype(np.int16, copy=False)
-        events, self._events, self._samples = self._events, [], bytearray()
+        audio, events, self._samples, self._events = self._samples, self._events, bytearray(), []
         return audio, events
 
 
@@ -847,6 +889,10 @@ class Synthesis:
     ``asa batch`` workers): there, and for other voices, the pieces are spoken here in
     order. Whatever the copy fails to deliver (it crashed, it was stopped) is spoken here.
 
+    Until the speech is put together, in :meth:`speech`, samples are bytes: neither process
+    needs numpy to speak, so a caller may fork the copy before numpy is imported and import
+    it (with the rest of its work) while the copy speaks, as ``asa speak`` does.
+
     Holds the library's lock from its start to :meth:`close` (the end of the ``with``
     block), which stops and reaps the copy however the block ends.
     """
@@ -935,13 +981,13 @@ class Synthesis:
                     break
                 claims[0] = i + 1
                 done[i] = piece = self._piece(i)
-                offset += len(piece[0])
+                offset += len(piece[0]) // _SAMPLE_BYTES
                 check_duration(offset / sr, what="the espeak speech")
             for i, piece in helper.results().items():
                 done.setdefault(i, piece)
             self._helper = None
             helper.stop()
-        chunks: list[np.ndarray] = []
+        chunks: list[bytes | bytearray | memoryview] = []
         phonemes: list[TimedPhoneme] = []
         owner: list[int | None] = []  # word index of each phoneme (None for pauses)
         offset = 0  # samples before the current piece
@@ -955,12 +1001,15 @@ class Synthesis:
                 phonemes.append(TimedPhoneme(symbol, start, end, word, stress))
             owner.extend(owners)
             chunks.append(audio)
-            offset += len(audio)
+            offset += len(audio) // _SAMPLE_BYTES
             # Stop as soon as the speech passes the duration limit, before its audio grows
             # further (a text can outrun the word-count estimate made before synthesis).
             check_duration(offset / sr, what="the espeak speech")
         self.close()  # the library is free again; what follows is Python
-        audio = np.concatenate(chunks) if chunks else np.zeros(0, dtype=np.int16)
+        import numpy as np  # here, not at the top: see Synthesis
+
+        # One copy of every piece's samples, into a writable (bytearray) buffer.
+        audio = np.frombuffer(bytearray().join(chunks), dtype=np.int16)
         timed = _timed_words(self._words, phonemes, owner, duration=offset / sr)
         phonemes = tuple(phonemes)
         if not any(p.stress for p in phonemes):
@@ -986,7 +1035,7 @@ class Synthesis:
         local = self._locals[i]
         audio, events = self._engine.synth(self._text[start:end])
         word_at = _WordAt(self._text, self._words[local.start : local.stop], start, end)
-        n = len(audio)
+        n = len(audio) // _SAMPLE_BYTES
         rows: list[tuple[str, int, int, int | None]] = []
         owner: list[int | None] = []
         for k, (_, position, sample, raw) in enumerate(events):
@@ -1007,7 +1056,9 @@ class Synthesis:
         return audio, rows, owner
 
 
-_Piece = tuple[np.ndarray, list[tuple[str, int, int, int | None]], list[int | None]]
+# A piece's samples are bytes (16-bit, native order) until the speech is put together.
+_Piece = tuple[bytearray | memoryview, list[tuple[str, int, int, int | None]], list[int | None]]
+_SAMPLE_BYTES = 2
 
 
 def _may_fork(engine: _Engine, voice: str, pieces: Sequence[tuple[int, int]]) -> bool:
@@ -1085,13 +1136,14 @@ class _Helper:
             return {}
         try:
             pieces = marshal.loads(b"".join(received))
-            size = os.fstat(self._samples).st_size
-            samples = np.empty(size // 2, dtype=np.int16)
-            _read_all(self._samples, memoryview(samples).cast("B"))
+            samples = bytearray(os.fstat(self._samples).st_size)
+            _read_all(self._samples, memoryview(samples))
         except Exception:
             return {}
+        view = memoryview(samples)
         return {
-            i: (samples[begin:end], rows, owner) for i, (begin, end, rows, owner) in pieces.items()
+            i: (view[begin * _SAMPLE_BYTES : end * _SAMPLE_BYTES], rows, owner)
+            for i, (begin, end, rows, owner) in pieces.items()
         }
 
     def stop(self) -> None:
@@ -1150,9 +1202,10 @@ def _help(
                 break
             claims[1] = j
             audio, rows, owner = synthesis._piece(j)
-            _write_all(samples_fd, memoryview(audio).cast("B"))  # no copy of the samples
-            done[j] = (written, written + len(audio), rows, owner)
-            written += len(audio)
+            _write_all(samples_fd, audio)
+            samples = len(audio) // _SAMPLE_BYTES
+            done[j] = (written, written + samples, rows, owner)
+            written += samples
             if written > most:
                 break  # the speech is too long: the parent finds where, and says so
         with os.fdopen(write, "wb") as stream:

@@ -1,6 +1,7 @@
 """The command-line runner shared by `huge` and `asa`."""
 
 import importlib
+import os
 import subprocess
 import sys
 import textwrap
@@ -112,3 +113,78 @@ def test_only_the_chosen_command_gets_its_arguments(package, capsys):
     assert "a command whose options cannot be built" in out and "warn, then maybe fail" in out
     with pytest.raises(RuntimeError, match="broken was called"):
         _run(package, ["broken"])
+
+
+_BLAS_PROBE = """
+import atexit, os, sys
+from huge.cli import main
+atexit.register(lambda: print("BLAS threads:", os.environ.get("OPENBLAS_NUM_THREADS")))
+sys.argv = ["huge", "where"]
+main()
+"""
+
+
+@pytest.mark.parametrize(
+    ("environment", "expected"),
+    [({}, "1"), ({"OPENBLAS_NUM_THREADS": "3"}, "3"), ({"OMP_NUM_THREADS": "2"}, None)],
+)
+def test_the_program_runs_blas_in_one_thread_unless_told(environment, expected):
+    # OpenBLAS's pool spins a core for ~0.1 s after numpy loads: the core espeak's helper
+    # speaks on. A thread count the user chose is kept.
+    from huge.cli import BLAS_THREAD_VARIABLES
+
+    env = {k: v for k, v in os.environ.items() if k not in BLAS_THREAD_VARIABLES}
+    result = subprocess.run(
+        [sys.executable, "-c", _BLAS_PROBE],
+        env={**env, **environment},
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.splitlines()[-1] == f"BLAS threads: {expected}"
+
+
+def test_a_call_with_arguments_leaves_the_environment_alone(package, monkeypatch):
+    # Only the program (argv None) sets the thread count: a caller's process is its own.
+    from huge.cli import BLAS_THREAD_VARIABLES
+
+    for name in BLAS_THREAD_VARIABLES:
+        monkeypatch.delenv(name, raising=False)
+    run_commands(
+        prog="t", description="d", package=package, argv=["shout"], user_errors=(ParameterError,)
+    )
+    assert "OPENBLAS_NUM_THREADS" not in os.environ
+
+
+_EXIT_PROBE = """
+import atexit, concurrent.futures, sys, threading, time
+from huge.cli import main
+atexit.register(print, "exit handler ran", flush=True)
+later = threading.Thread(target=lambda: (time.sleep(0.2), print("thread ended", flush=True)))
+later.start()
+pool = concurrent.futures.ThreadPoolExecutor(2)  # left running: its workers wait for work
+pool.submit(print, "pool job ran", flush=True).result()
+sys.stdout.write("x" * 100_000)  # buffered: the program's end must flush it
+sys.argv = ["huge", *sys.argv[1:]]
+main()
+print("main returned")  # never: the program ends in main
+"""
+
+
+@pytest.mark.parametrize(("args", "status"), [(["where"], 0), (["info", "no-such.json"], 2)])
+def test_the_program_ends_in_main_as_the_interpreter_would(args, status):
+    result = subprocess.run(
+        [sys.executable, "-c", _EXIT_PROBE, *args],
+        capture_output=True,
+        text=True,
+        timeout=60,  # a pool left running must not keep the program from ending
+        check=False,
+    )
+    assert result.returncode == status, result.stderr
+    assert result.stdout.startswith("pool job ran\n" + "x" * 100_000)
+    assert "main returned" not in result.stdout
+    # Threads are waited for, then the exit handlers run, as at the interpreter's exit.
+    assert result.stdout.index("thread ended") < result.stdout.index("exit handler ran")
+    assert (status == 2) == result.stderr.startswith("huge: error:")
