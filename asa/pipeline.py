@@ -31,9 +31,10 @@ from asa.speech.types import Speech, TimedWord
 from huge.limits import check_duration
 
 if TYPE_CHECKING:
+    from asa.lexical.document import Document
     from asa.script import Script
 
-__all__ = ["check_fps", "rerender", "speak"]
+__all__ = ["check_fps", "rerender", "speak", "speak_analysed"]
 
 
 def _check_text_duration(n_words: int, *, rate: float | None, timing) -> None:
@@ -62,7 +63,22 @@ def speak(
     frames: bool = True,
     **changes,
 ) -> Script:
-    """Give ``text`` speech and head gestures.
+    """Give ``text`` speech and head gestures (:func:`speak_analysed`, the script alone)."""
+    return speak_analysed(
+        text, settings, given=given, meanwhile=meanwhile, frames=frames, **changes
+    )[0]
+
+
+def speak_analysed(
+    text: str,
+    settings: Settings | None = None,
+    *,
+    given: Iterable[str] = (),
+    meanwhile: Callable[[], object] | None = None,
+    frames: bool = True,
+    **changes,
+) -> tuple[Script, Document]:
+    """Give ``text`` speech and head gestures; also return the text's analysis.
 
     Parameters
     ----------
@@ -87,11 +103,13 @@ def speak(
 
     Returns
     -------
-    Script
+    script : Script
         Speech (audio where the backend gives it), gestures and pitch/yaw/roll tracks (and,
         with ``face=True``, the face layer's gestures and channels, :mod:`huge.face`; with
         ``mouth=True`` and timed phonemes, the mouth channels, :mod:`asa.lipsync`); its
         ``meta`` records every setting that changed them (:meth:`Settings.meta`).
+    document : Document
+        The analysis of ``text`` (with ``given`` taken into account).
 
     Raises
     ------
@@ -169,7 +187,8 @@ def speak(
         "generator": f"asa {asa.__version__}",
         **settings.meta(backend=speech.backend, model_name=gesture_model.name),
     }
-    return Script(speech=_shown(speech, document), timeline=timeline, tracks=tracks, meta=meta)
+    script = Script(speech=_shown(speech, document), timeline=timeline, tracks=tracks, meta=meta)
+    return script, document
 
 
 def _frameless(settings: Settings, speech: Speech):

@@ -12,7 +12,9 @@ its worker processes. Three measurements, each printed:
    ``speak()`` of the same sentence take in this process, measured just before each send.
    The issue's expectation is against synthesis: median at most 1.3x and p99 at most 2x
    that time; the ratio to ``speak()`` shows what the server itself adds. Times are
-   stamped when a message arrives, before the client parses it.
+   stamped when a message arrives, before the client parses it. The p99 of the in-process
+   synthesis over its median is printed too: the machine's own noise, which a server's
+   p99 ratio cannot be expected to beat.
 2. ``--clients`` concurrent WebSocket clients x ``--utterances`` utterances each, with
    ``--workers`` workers: sentences per second, p50/p99 latency (send -> audio received),
    errors.
@@ -206,6 +208,12 @@ def main() -> None:
                 f"p99 {_ms(p99)} = {p99 / speak_time:.2f}x speak "
                 f"({median / synth_time:.2f}x / {p99 / synth_time:.2f}x synthesis)"
             )
+        synth_p99 = _percentile(times["synthesis"], 99)
+        print(
+            f"   synthesis alone in this process: p99 {_ms(synth_p99)} = "
+            f"{synth_p99 / synth_time:.2f}x its median (the machine's own noise: a p99 of the "
+            "server below that ratio cannot be asked for)"
+        )
         print("   expected (issue 20): median <= 1.3x, p99 <= 2x synthesis")
 
         result = asyncio.run(_clients(url, options.clients, options.utterances))

@@ -37,21 +37,15 @@ import math
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import IO, Any
-
-from lxml import etree
+from typing import IO, TYPE_CHECKING, Any
 
 from huge.errors import ParameterError
 from huge.gestures import KINDS, Gesture, Timeline, delta_for_peak
-from huge.xmlsafe import (
-    element_place,
-    load_schema,
-    number_attribute,
-    parse_xml,
-    raise_problems,
-    schema_problems,
-    word_features,
-)
+from huge.xmltext import attribute as _attribute
+from huge.xmltext import text as _text
+
+if TYPE_CHECKING:
+    from lxml import etree
 
 __all__ = [
     "FORMAT_VERSION",
@@ -151,6 +145,10 @@ def write_timeline(
 ) -> None:
     """Write a timeline as HUGE gesture XML (UTF-8 bytes).
 
+    The bytes are those lxml's ``tostring(..., pretty_print=True)`` gives for the document,
+    written from a template: an element per word or gesture built in lxml cost more than
+    the rest of a file.
+
     Parameters
     ----------
     timeline : Timeline
@@ -171,60 +169,80 @@ def write_timeline(
         cannot carry (control characters).
     """
     try:
-        root = _build(timeline, words, text)
+        document = _document(timeline, words, text)
     except ValueError as error:
         if isinstance(error, ParameterError):
             raise
         raise ParameterError(
             f"cannot write gesture XML: {error}; remove control characters"
         ) from None
-    stream.write(etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True))
+    stream.write(document.encode("utf-8"))
 
 
-def _build(timeline: Timeline, words: Iterable[Any] | None, text: str | None) -> etree._Element:
-    root = etree.Element("gestures")
-    root.set("version", str(FORMAT_VERSION))
-    root.set("duration", _SECONDS.format(timeline.duration))
+def _document(timeline: Timeline, words: Iterable[Any] | None, text: str | None) -> str:
+    lines = [
+        "<?xml version='1.0' encoding='UTF-8'?>",
+        f'<gestures version="{FORMAT_VERSION}" duration="{_SECONDS.format(timeline.duration)}"',
+    ]
+    body: list[str] = []
     for name in sorted(timeline.meta):
-        meta = etree.SubElement(root, "meta")
-        meta.set("name", str(name))
-        meta.set("value", str(timeline.meta[name]))
+        value = _attribute(str(timeline.meta[name]))
+        body.append(f'  <meta name="{_attribute(str(name))}" value="{value}"/>')
     if text is not None:
-        etree.SubElement(root, "text").text = text
+        body.append(f"  <text>{_text(text)}</text>")
     if words is not None:
-        container = etree.SubElement(root, "words")
-        for word in words:
-            word_text, start, end = _word_fields(word)
-            element = etree.SubElement(container, "word")
-            element.set("text", word_text)
-            element.set("start", _SECONDS.format(start))
-            element.set("end", _SECONDS.format(end))
-            anchor = getattr(word, "anchor", None)
-            if anchor is not None:
-                element.set("anchor", _SECONDS.format(float(anchor)))
-            char_start = getattr(word, "char_start", None)
-            char_end = getattr(word, "char_end", None)
-            if char_start is not None and char_end is not None:
-                element.set("char-start", str(int(char_start)))
-                element.set("char-end", str(int(char_end)))
-            features = getattr(word, "features", None) or {}
-            for name in sorted(features):
-                feature = etree.SubElement(element, "feature")
-                feature.set("name", str(name))
-                feature.set("value", str(features[name]))
+        entries = _word_lines(words)
+        body += ["  <words>", *entries, "  </words>"] if entries else ["  <words/>"]
     for gesture in timeline.gestures:
-        element = etree.SubElement(root, "gesture")
-        element.set("type", gesture.kind)
-        element.set("direction", gesture.direction)
-        element.set("amplitude", _DEGREES.format(gesture.amplitude))
-        element.set("start", _SECONDS.format(gesture.start))
-        element.set("end", _SECONDS.format(gesture.end))
-        element.set("peak", _SECONDS.format(gesture.peak))
+        extra = ""
         if gesture.cycles != 1:
-            element.set("cycles", str(gesture.cycles))
+            extra += f' cycles="{gesture.cycles}"'
         if gesture.decay != 0.0:
-            element.set("decay", _FRACTION.format(gesture.decay))
-    return root
+            extra += f' decay="{_FRACTION.format(gesture.decay)}"'
+        body.append(
+            f'  <gesture type="{_attribute(gesture.kind)}"'
+            f' direction="{_attribute(gesture.direction)}"'
+            f' amplitude="{_DEGREES.format(gesture.amplitude)}"'
+            f' start="{_SECONDS.format(gesture.start)}" end="{_SECONDS.format(gesture.end)}"'
+            f' peak="{_SECONDS.format(gesture.peak)}"{extra}/>'
+        )
+    if body:
+        lines[-1] += ">"
+        lines += [*body, "</gestures>"]
+    else:
+        lines[-1] += "/>"
+    lines.append("")
+    return "\n".join(lines)
+
+
+def _word_lines(words: Iterable[Any]) -> list[str]:
+    lines = []
+    seconds = _SECONDS.format
+    for word in words:
+        word_text, start, end = _word_fields(word)
+        line = (
+            f'    <word text="{_attribute(word_text)}" start="{seconds(start)}"'
+            f' end="{seconds(end)}"'
+        )
+        anchor = getattr(word, "anchor", None)
+        if anchor is not None:
+            line += f' anchor="{seconds(float(anchor))}"'
+        char_start = getattr(word, "char_start", None)
+        char_end = getattr(word, "char_end", None)
+        if char_start is not None and char_end is not None:
+            line += f' char-start="{int(char_start)}" char-end="{int(char_end)}"'
+        features = getattr(word, "features", None) or {}
+        if not features:
+            lines.append(line + "/>")
+            continue
+        lines.append(line + ">")
+        for name in sorted(features):
+            lines.append(
+                f'      <feature name="{_attribute(str(name))}"'
+                f' value="{_attribute(str(features[name]))}"/>'
+            )
+        lines.append("    </word>")
+    return lines
 
 
 # --------------------------------------------------------------------------- reading
@@ -241,6 +259,8 @@ def _integer(element: etree._Element, name: str) -> int | None:
 
 
 def _check_gesture(element: etree._Element, problems: list[str]) -> Gesture | None:
+    from huge.xmlsafe import element_place, number_attribute
+
     where = element_place(element)
     kind_name = element.get("type")
     direction = element.get("direction")
@@ -326,6 +346,8 @@ def _check_gesture(element: etree._Element, problems: list[str]) -> Gesture | No
 
 
 def _check_word(element: etree._Element, problems: list[str]) -> XmlWord | None:
+    from huge.xmlsafe import element_place, number_attribute, word_features
+
     where = element_place(element)
     start = number_attribute(element, "start")
     end = number_attribute(element, "end")
@@ -388,6 +410,16 @@ def read_document(data: bytes, *, source: str) -> GestureDocument:
         The message lists every problem of the file (``line N <element>: ...``), separated by
         ``"; "``; the exception's ``problems`` attribute holds them as a tuple.
     """
+    # lxml is imported by reading, not by writing (huge.xmltext).
+    from huge.xmlsafe import (
+        element_place,
+        load_schema,
+        number_attribute,
+        parse_xml,
+        raise_problems,
+        schema_problems,
+    )
+
     tree = parse_xml(data, source=source)
     root = tree.getroot()
     problems = schema_problems(load_schema(SCHEMA_PATH), tree)

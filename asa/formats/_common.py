@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
 from typing import IO, Any
 
 import numpy as np
@@ -30,6 +29,7 @@ __all__ = [
     "num",
     "number_chars",
     "number_columns",
+    "optional_integers",
     "ragged_chars",
     "resample",
     "same_room",
@@ -37,6 +37,7 @@ __all__ = [
     "spans_fit",
     "speech_from_words",
     "strings_chars",
+    "table_blocks",
     "table_bytes",
     "write_table",
 ]
@@ -231,23 +232,28 @@ def number_chars(values: np.ndarray, decimals: int, *, trim: bool = False) -> np
     return Numbers(values, decimals, trim=trim).chars()
 
 
-_BLOCK = 8192
+_BLOCK = 16384
 
 
-@dataclass(frozen=True)
 class _Layout:
-    """Where a column of numbers puts its sign, whole digits, point and decimals."""
+    """Where a column of numbers puts its sign, whole digits, point and decimals.
 
-    decimals: int
-    trim: bool
-    signs: int  # 1: a sign column in front
-    digits: int  # columns of the whole part
-    tolerance: float  # of a rounding tie, in units of the last decimal
-    plain: bool  # every value finite and below _EXACT_LIMIT
+    A plain class with slots: a dataclass would be made (its methods generated and
+    compiled) at every import, half a millisecond of the first write of a command.
+    """
 
-    @property
-    def width(self) -> int:
-        return self.signs + self.digits + (self.decimals + 1 if self.decimals else 0)
+    __slots__ = ("decimals", "digits", "plain", "signs", "tolerance", "trim", "width")
+
+    def __init__(
+        self, *, decimals: int, trim: bool, signs: int, digits: int, tolerance: float, plain: bool
+    ) -> None:
+        self.decimals = decimals
+        self.trim = trim
+        self.signs = signs  # 1: a sign column in front
+        self.digits = digits  # columns of the whole part
+        self.tolerance = tolerance  # of a rounding tie, in units of the last decimal
+        self.plain = plain  # every value finite and below _EXACT_LIMIT
+        self.width = signs + digits + (decimals + 1 if decimals else 0)
 
 
 def _put(chars: np.ndarray, offset: int, words: np.ndarray, count: int) -> None:
@@ -468,6 +474,24 @@ def integer_chars(values: np.ndarray, *, digits: int = 1) -> np.ndarray:
     return chars
 
 
+def optional_integers(values: Sequence[int | None]) -> tuple[np.ndarray, np.ndarray]:
+    """Integers that may be None (a phoneme's word, its stress) as an array and a mask.
+
+    Returns
+    -------
+    (ndarray of int64, ndarray of bool), shape (n,) each
+        The values with 0 where one is None, and where one is None.
+    """
+    # Through float64 (None becomes NaN in one C conversion, not a Python loop per value);
+    # exact for every integer below 2**53, and any larger one takes the loop.
+    numbers = np.array(values, dtype=float)
+    missing = np.isnan(numbers)
+    if np.abs(np.where(missing, 0.0, numbers)).max(initial=0.0) < 2.0**53:
+        return np.where(missing, 0.0, numbers).astype(np.int64), missing
+    exact = np.array([0 if v is None else int(v) for v in values], dtype=np.int64)
+    return exact, missing
+
+
 def integer_columns(columns: Sequence[np.ndarray]) -> list[np.ndarray]:
     """:func:`integer_chars` of every column, those of the same width made in one pass."""
     groups: dict[tuple[int, int], list[int]] = {}
@@ -536,7 +560,7 @@ def strings_chars(strings: Sequence[bytes]) -> np.ndarray:
 
 _SAMPLE = 1 << 16
 _NUL_SHARE = 20  # above one NUL in this many bytes translate() wins (measured: 15-25)
-_TABLE_BLOCK = 1 << 21  # bytes of a block of rows (a few thousand rows)
+_TABLE_BLOCK = 1 << 20  # bytes of a block of rows (a thousand or more; half the L2 cache)
 _WORDS = {8: np.uint64, 4: np.uint32, 2: np.uint16, 1: np.uint8}
 
 
@@ -601,7 +625,15 @@ def write_table(
         raise ValueError("the prefix of a table may not hold a NUL byte")
     stream.write(prefix)
     for chunk in _table_chunks(fields, n):
-        stream.write(chunk)
+        # Read-only: the block is nobody else's, so a stream may keep it without a copy
+        # (asa.commands._outputs.RenderedOutput).
+        stream.write(memoryview(chunk).toreadonly())
+
+
+def table_blocks(fields: Sequence[np.ndarray | bytes], n: int):
+    """The text of :func:`table_bytes` a block of rows at a time (new objects, each whole
+    rows, in order): for a writer that changes the text of each block before writing it."""
+    return _table_chunks(fields, n)
 
 
 def _table_chunks(fields: Sequence[np.ndarray | bytes], n: int):
@@ -630,6 +662,7 @@ def _table_chunks(fields: Sequence[np.ndarray | bytes], n: int):
     # as 8-, 4-, 2- and 1-byte words: one strided copy per word size is several times
     # faster than numpy's copy of short byte rows.
     step = max(1, min(_BLOCK, _TABLE_BLOCK // len(template)))
+    step = -(-n // -(-n // step))  # blocks of equal size: no last block of a few rows
     pieces = [
         (offset + start, start, size, field)
         for offset, field in slots
@@ -643,9 +676,17 @@ def _table_chunks(fields: Sequence[np.ndarray | bytes], n: int):
     ]
     numbers = [(offset, field) for offset, field in slots if isinstance(field, Numbers)]
     dense = None  # whether NULs are many (decided on the first block)
+    reused = None
     for begin in range(0, n, step):
         end = min(begin + step, n)
-        buffer = template * (end - begin)
+        if slots and end - begin == step:
+            # Every slot is written whole in every block and the text handed on is a new
+            # object (the NULs deleted), so one block's buffer serves every block.
+            if reused is None:
+                reused = template * step
+            buffer = reused
+        else:
+            buffer = template * (end - begin)
         block = np.frombuffer(buffer, dtype=np.uint8).reshape(end - begin, len(template))
         for offset, field in numbers:
             field.render(block[:, offset : offset + field.width], begin, end)

@@ -19,12 +19,15 @@ tracks, all times on the running clock) followed by one binary message of its 16
 PCM; ``done`` after an utterance's last sentence, ``cancelled`` after a cancel, ``error``
 (with an HTTP-like ``status``) for a bad message, after which the connection goes on. With
 pace ``realtime`` each sentence is sent when its time comes, followed by one ``frame``
-message per track frame at the track fps; a Live Link target gets the frames as Live Link
-Face packets at the same pace.
+message per track frame at the track fps (``pitch``, ``yaw``, ``roll``, and a ``channels``
+object with the face and mouth channels when the tracks have them); a Live Link target
+gets the frames as Live Link Face packets at the same pace.
 
-One connection is one speaker: a content word it has said once is given, not new, in every
-later sentence of that connection (:func:`given_lemmas`), as it would be in one text spoken
-whole. Every accepted ``speak`` leaves its words given, even if it is cancelled.
+One connection is one speaker: a content word it has said once is given, not new, in the
+later sentences of that connection, as it would be in one text spoken whole, while its lemma
+is among the :data:`~asa.serve.given.GIVEN_LIMIT` last mentioned (:mod:`asa.serve.given`).
+The workers find each sentence's lemmas as they analyse it. Every accepted ``speak`` leaves
+its words given, even if it is cancelled.
 
 The connection holds one :class:`numpy.random.Generator` seeded by its seed. Each accepted
 ``speak`` draws the seeds of its sentences from it, in order, so the same messages sent with
@@ -46,6 +49,7 @@ import numpy as np
 from asa.errors import AsaError, ParameterError
 from asa.formats.livelink import frame_values
 from asa.serve.config import PACES, ServerConfig, is_loopback
+from asa.serve.given import remembered, text_lemmas
 from asa.serve.livelink import LiveLinkSender, parse_target
 from asa.serve.options import SPEAK_FIELDS, speak_options
 from asa.serve.workers import Busy, WorkerDied, WorkerPool, sentence_job
@@ -59,13 +63,11 @@ LOOKAHEAD = 2
 _CONFIG_FIELDS = {"type", "seed", "pace", "livelink", *SPEAK_FIELDS}
 _SPEAK_FIELDS = {"type", "text", *SPEAK_FIELDS}
 _LOG = logging.getLogger("asa.serve")
+_HEAD = ("pitch", "yaw", "roll")
 _timeout = getattr(asyncio, "timeout", None)
 # Texts up to this many characters are cut into sentences on the event loop (well under a
 # millisecond); longer ones in a thread, so that other connections' frames keep their pace.
 _INLINE_TEXT = 1000
-# A connection that has mentioned more lemmas than this sends each worker only those of its
-# sentence, which takes analysing the sentence first.
-_GIVEN_SENT_WHOLE = 300
 
 
 def sentence_chunks(text: str) -> list[tuple[int, str]]:
@@ -101,31 +103,14 @@ def sentence_chunks(text: str) -> list[tuple[int, str]]:
     return [(a, text[a:b]) for a, b in itertools.pairwise(cuts) if text[a:b].strip()]
 
 
-def given_lemmas(
-    texts: list[str], *, given: frozenset[str]
-) -> tuple[list[frozenset[str]], frozenset[str]]:
-    """What is given in each of ``texts``, spoken in turn after the lemmas ``given``.
-
-    A content word is new at its first mention and given after it (:func:`asa.lexical.analyze`);
-    this carries that across the sentences of one stream, each analysed alone, as the
-    workers analyse it.
-
-    Returns
-    -------
-    before : list of frozenset of str
-        Per text, the lemmas of its content words mentioned before it (what
-        ``analyze(text, given=...)`` needs to know of the past).
-    after : frozenset of str
-        ``given`` and every content lemma of ``texts``.
-    """
-    from asa.lexical import analyze
-
-    running, before = set(given), []
+def _remembered_texts(memory: tuple[str, ...], texts: list[str]) -> tuple[str, ...]:
+    # A text that cannot be analysed (its worker said why) leaves nothing given.
     for text in texts:
-        mentioned = {t.norm for t in analyze(text).words if t.coarse == "content"}
-        before.append(frozenset(mentioned & running))
-        running |= mentioned
-    return before, frozenset(running)
+        try:
+            memory = remembered(memory, text_lemmas(text))
+        except (AsaError, HugeError):
+            pass
+    return memory
 
 
 def _r(value: float) -> float:
@@ -164,7 +149,6 @@ def sentence_message(result: dict[str, Any], *, start: float, **fields: Any) -> 
             "sample_rate": result["sample_rate"],
             "samples": len(result["pcm"]) // 2,
         }
-    channels = result["channels"]
     head = {
         "type": "sentence",
         **fields,
@@ -199,7 +183,7 @@ def sentence_message(result: dict[str, Any], *, start: float, **fields: Any) -> 
             for kind, direction, amplitude, s, e, peak in result["gestures"]
         ],
     }
-    tracks = _dumps({"fps": result["fps"], "start": _r(start), "n_frames": len(channels["pitch"])})
+    tracks = _dumps({"fps": result["fps"], "start": _r(start), "n_frames": result["n_frames"]})
     return (
         f'{_dumps(head)[:-1]},"tracks":{tracks[:-1]},"channels":{result["channels_json"]}}},'
         f'"audio":{_dumps(audio)}}}'
@@ -237,10 +221,8 @@ class _Utterance:
     chunks: list[tuple[int, str]]
     seeds: list[int]
     settings: Settings
-    # Lemmas given before each sentence; only the first is known when the utterance is
-    # accepted, the others once ``analysed`` is set.
-    given: list[frozenset[str]]
-    analysed: asyncio.Event
+    # Sentences whose lemmas the connection's memory holds (their results came in).
+    remembered: int = 0
 
 
 class _Session:
@@ -262,7 +244,9 @@ class _Session:
             else None
         )
         self.clock = 0.0
-        self.given: frozenset[str] = frozenset()  # content lemmas mentioned so far
+        # Content lemmas of the sentences whose results came in (or that were dropped),
+        # least recently mentioned first (asa.serve.given).
+        self.given: tuple[str, ...] = ()
         self.sequence = 0
         self.next_number = 1
         self.utterances: deque[_Utterance] = deque()
@@ -487,15 +471,7 @@ class _Session:
         if self.rng is None:
             self.rng = np.random.default_rng(self.seed)
         seeds = [int(s) for s in self.rng.integers(0, 2**63 - 1, size=len(chunks))]
-        texts = [piece for _, piece in chunks]
-        utterance = _Utterance(
-            self.next_number, chunks, seeds, settings, [self.given], asyncio.Event()
-        )
-        # What is given before the first sentence is known: it is synthesized at once, while
-        # the sentences are analysed here for what each of them leaves given to the next
-        # (unless the connection's lemmas are too many to send along to a worker cheaply).
-        if len(self.given) > _GIVEN_SENT_WHOLE:
-            await self._analyse(utterance, texts)
+        utterance = _Utterance(self.next_number, chunks, seeds, settings)
         self.next_number += 1
         self.utterances.append(utterance)
         self.waiting_sentences += len(chunks)
@@ -507,22 +483,25 @@ class _Session:
             self.send({"type": "accepted", "utterance": utterance.number, "sentences": len(chunks)})
         )
         task.add_done_callback(self._sent)
-        if not utterance.analysed.is_set():
-            await asyncio.sleep(0)  # the producer (woken first) submits the first sentence
-            await self._analyse(utterance, texts)
 
-    async def _analyse(self, utterance: _Utterance, texts: list[str]) -> None:
-        # Every accepted utterance leaves its words given, spoken or cancelled, so that a
-        # replay of the same messages gives the same bytes.
-        try:
-            if sum(map(len, texts)) <= _INLINE_TEXT:
-                before, self.given = given_lemmas(texts, given=self.given)
-            else:  # a long text is analysed beside the event loop, which goes on serving
-                before, self.given = await asyncio.to_thread(given_lemmas, texts, given=self.given)
-        except (AsaError, HugeError):
-            before = [self.given] * len(texts)  # the worker reports what is wrong
-        utterance.given[:] = before
-        utterance.analysed.set()
+    def _remember(self, utterance: _Utterance, lemmas) -> None:
+        # Called as each result comes in, before anything awaits: in sentence order.
+        self.given = remembered(self.given, lemmas)
+        utterance.remembered += 1
+
+    async def _remember_dropped(self, utterances) -> None:
+        """Remember the lemmas of the sentences of ``utterances`` no result brought (they
+        were cancelled, or an earlier one failed), so that every accepted text leaves its
+        words given and a replay of the same messages gives the same bytes."""
+        texts = [text for u in utterances for _, text in u.chunks[u.remembered :]]
+        for u in utterances:
+            u.remembered = len(u.chunks)
+        if not texts:
+            return
+        if sum(map(len, texts)) <= _INLINE_TEXT:
+            self.given = _remembered_texts(self.given, texts)
+        else:  # a long text is analysed beside the event loop, which goes on serving
+            self.given = await asyncio.to_thread(_remembered_texts, self.given, texts)
 
     def _sent(self, task: asyncio.Future) -> None:
         if task.cancelled():
@@ -536,6 +515,7 @@ class _Session:
     async def _cancel(self) -> None:
         stopped = [u.number for u in self.utterances]
         self._stop_tasks()
+        await self._remember_dropped(list(self.utterances))
         playing = set()
         while not self.playlist.empty():
             item = self.playlist.get_nowait()
@@ -578,6 +558,7 @@ class _Session:
                 try:
                     await self._produce_one(utterance)
                 except _ClientError as error:
+                    await self._remember_dropped([utterance])
                     await self.send(
                         {
                             "type": "error",
@@ -599,12 +580,19 @@ class _Session:
             for index in range(count):
                 while submitted < count and len(futures) < LOOKAHEAD:
                     _offset, text = chunks[submitted]
-                    if submitted > 0:
-                        await utterance.analysed.wait()
                     try:
                         settings = utterance.settings.replace(seed=utterance.seeds[submitted])
-                        given = utterance.given[submitted]
-                        job = self.pool.submit(sentence_job, text, settings, given)
+                        # The sentences still being synthesized: the worker adds their lemmas.
+                        before = tuple(t for _, t in chunks[utterance.remembered : submitted])
+                        job = self.pool.submit(
+                            sentence_job,
+                            text,
+                            settings,
+                            self.given,
+                            before,
+                            self._frames(),
+                            self._written(utterance, submitted),
+                        )
                         futures.append(asyncio.wrap_future(job))
                     except Busy as busy:
                         if futures:
@@ -623,6 +611,7 @@ class _Session:
                     raise _ClientError(
                         503, f"speech worker failed: {error}", retry_after=1
                     ) from None
+                self._remember(utterance, result["lemmas"])
                 produced += 1
                 self.waiting_sentences -= 1
                 await self._emit(utterance, index, result, last=index == count - 1)
@@ -631,19 +620,37 @@ class _Session:
                 future.cancel()
             self.waiting_sentences = max(0, self.waiting_sentences - (count - produced))
 
-    def _message(self, utterance: _Utterance, index: int, result: dict) -> _Sentence:
+    def _frames(self) -> bool:
+        # Whether this connection plays frames (and so needs the channels as arrays).
+        return self.pace == "realtime" or self.livelink is not None
+
+    def _fields(self, utterance: _Utterance, index: int) -> dict[str, Any]:
+        # The message's first fields, were sentence ``index`` the next one sent.
         offset, text = utterance.chunks[index]
+        return {
+            "utterance": utterance.number,
+            "index": index,
+            "sequence": self.sequence + 1,
+            "char_start": offset,
+            "char_end": offset + len(text),
+        }
+
+    def _written(self, utterance: _Utterance, index: int) -> tuple[float, dict] | None:
+        """What a worker needs to write sentence ``index``'s message itself, when that is
+        known as it is queued: sent as soon as ready, with no sentence before it still
+        being spoken (its start is the clock now)."""
+        if self.pace != "asap" or index != utterance.remembered:
+            return None
+        return self.clock, self._fields(utterance, index)
+
+    def _message(self, utterance: _Utterance, index: int, result: dict) -> _Sentence:
+        start, fields = self.clock, self._fields(utterance, index)
+        written = result.get("message")
+        if written is not None and (start, fields) == result["written"]:
+            message = written  # the worker wrote it, and nothing has changed since
+        else:
+            message = sentence_message(result, start=start, **fields)
         self.sequence += 1
-        start = self.clock
-        message = sentence_message(
-            result,
-            start=self.clock,
-            utterance=utterance.number,
-            index=index,
-            sequence=self.sequence,
-            char_start=offset,
-            char_end=offset + len(text),
-        )
         self.clock += result["duration"]
         return _Sentence(message, start, self.sequence)
 
@@ -686,23 +693,28 @@ class _Session:
                 channels = result["channels"]
                 # Live Link gets the rows of the Live Link Face take: head, face and mouth.
                 rows = frame_values(channels) if self.livelink is not None else None
+                # A frame message carries the head and, when the tracks have them, the face
+                # and mouth channels (values rounded as in the sentence message).
+                head = np.column_stack([channels[name] for name in _HEAD]).tolist()
+                others = [name for name in channels if name not in _HEAD]
+                rest = np.column_stack([channels[n] for n in others]).tolist() if others else []
                 for frame in range(len(channels["pitch"])):
                     time = start + frame / fps
                     await _sleep_until(loop, anchor + time)
-                    pose = {name: channels[name][frame] for name in ("pitch", "yaw", "roll")}
                     if self.livelink is not None and rows is not None:
                         self.livelink.send(rows[frame], time=time, fps=fps)
                     if realtime:
-                        await self.send(
-                            {
-                                "type": "frame",
-                                "utterance": number,
-                                "sequence": message.sequence,
-                                "frame": frame,
-                                "time": _r(time),
-                                **pose,
-                            }
-                        )
+                        update = {
+                            "type": "frame",
+                            "utterance": number,
+                            "sequence": message.sequence,
+                            "frame": frame,
+                            "time": _r(time),
+                            **dict(zip(_HEAD, head[frame], strict=True)),
+                        }
+                        if others:
+                            update["channels"] = dict(zip(others, rest[frame], strict=True))
+                        await self.send(update)
                 if realtime and last:
                     await self.send({"type": "done", "utterance": number, "end": _r(self.clock)})
             finally:

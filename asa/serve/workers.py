@@ -13,6 +13,8 @@ The job functions at the top of this module run in the workers; they return plai
 from __future__ import annotations
 
 import asyncio
+import functools
+import gc
 import io
 import json
 import logging
@@ -25,7 +27,7 @@ import socket
 import threading
 import time
 from collections import deque
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from concurrent.futures import Future
 from multiprocessing import connection as mp_connection
 from typing import Any
@@ -35,7 +37,14 @@ import numpy as np
 from asa.errors import AsaError
 from asa.settings import Settings
 
-__all__ = ["Busy", "WorkerDied", "WorkerPool", "document_job", "sentence_job", "voices_job"]
+__all__ = [
+    "Busy",
+    "WorkerDied",
+    "WorkerPool",
+    "document_job",
+    "sentence_job",
+    "voices_job",
+]
 
 
 class Busy(AsaError):
@@ -55,12 +64,16 @@ def _start_worker(model: str | None, backend: str) -> None:
     # worker interrupted on its own would only print a traceback.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     # Load the model, the tagger and the speech engine before the first request needs them.
-    from asa.pipeline import speak
-
     try:
-        speak("Ready.", model=model, backend=backend)
+        sentence_job(
+            "Ready.", Settings(model=model, backend=backend), (), ("Ready.",), True, (0, {})
+        )
     except Exception:
         pass
+    # What the warm-up loaded (the tagger, the dictionaries, the model: some 30,000 objects,
+    # a 7 ms full collection) lives as long as the worker: the collector leaves it be.
+    gc.collect()
+    gc.freeze()
 
 
 def _r(value: float, decimals: int = 4) -> float:
@@ -88,34 +101,53 @@ def document_job(text: str, settings: Settings, format_name: str, format_options
 
 
 def sentence_job(
-    text: str, settings: Settings, given: frozenset[str] = frozenset()
+    text: str,
+    settings: Settings,
+    given: Iterable[str] = (),
+    before: tuple[str, ...] = (),
+    frames: bool = True,
+    written: tuple[float, dict] | None = None,
 ) -> dict[str, Any]:
     """Speak one sentence with ``settings`` (its seed included); runs in a worker.
 
-    ``given`` holds the lemmas the speaker mentioned before (their words are given, not
-    new: :func:`asa.lexical.analyze`).
+    ``given`` holds the lemmas the speaker mentioned before, least recently mentioned first
+    (their words are given, not new: :mod:`asa.serve.given`), and ``before`` the texts
+    spoken after those and just before this one (the sentence still being synthesized when
+    this one was queued): their lemmas are remembered here, in order, first. ``frames``
+    False leaves the rounded arrays out (``channels`` None): a client served as soon as
+    ready needs only their JSON, and the arrays are most of the time a result spends in
+    pickling. ``written``, ``(start, fields)``, asks for the sentence's message too,
+    :func:`asa.serve.stream.sentence_message` of the result with those arguments: it comes
+    as ``message`` (with ``written`` as it was given), and the words, phonemes and
+    gestures, which only the message needs, as None.
 
     The tracks are rounded and written as JSON here, in the worker, with numpy: the event
     loop only splices that text into the sentence's message (see
-    :func:`asa.serve.stream.sentence_text`).
+    :func:`asa.serve.stream.sentence_message`).
 
     Returns
     -------
     dict
         ``duration`` (s), ``sample_rate``, ``text`` (as shown: markup taken out), ``words``
         (spans in ``text``), ``phonemes``, ``gestures`` (times in seconds from the start of
-        this sentence), ``fps``, ``channels`` (name -> values in degrees or weights, rounded
-        to 4 decimals, a float array per channel), ``channels_json`` (the JSON object of
-        those lists, as ``json.dumps`` writes it with no spaces) and ``pcm`` (16-bit
-        little-endian mono samples, or None).
+        this sentence), ``fps``, ``n_frames``, ``channels`` (name -> values in degrees or
+        weights, rounded to 4 decimals, a float array per channel; None unless ``frames``),
+        ``channels_json`` (the JSON object of
+        those lists, as ``json.dumps`` writes it with no spaces), ``pcm`` (16-bit
+        little-endian mono samples, or None) and ``lemmas`` (:func:`asa.serve.given.lemmas_of`
+        the sentence: what it leaves given).
     """
-    from asa.pipeline import speak
+    from asa.pipeline import speak_analysed
+    from asa.serve.given import lemmas_of, remembered, text_lemmas
 
-    script = speak(text, settings, given=given)
+    memory = tuple(given)
+    for earlier in before:
+        memory = remembered(memory, text_lemmas(earlier))
+    script, document = speak_analysed(text, settings, given=memory)
     speech, tracks = script.speech, script.tracks
     audio = speech.audio
     channels, channels_json = _rounded_channels(tracks.channels)
-    return {
+    result = {
         "duration": float(speech.duration),
         "sample_rate": speech.sample_rate if audio is not None else None,
         "backend": speech.backend,
@@ -127,10 +159,20 @@ def sentence_job(
             for g in script.timeline.gestures
         ],
         "fps": float(tracks.fps),
-        "channels": channels,
+        "n_frames": tracks.n_frames,
+        "channels": channels if frames else None,
         "channels_json": channels_json,
         "pcm": audio.astype("<i2").tobytes() if audio is not None else None,
+        "lemmas": lemmas_of(document),
     }
+    if written is not None:
+        from asa.serve.stream import sentence_message
+
+        start, fields = written
+        result["message"] = sentence_message(result, start=start, **fields)
+        result["written"] = written
+        result["words"] = result["phonemes"] = result["gestures"] = None
+    return result
 
 
 # JSON text of the fractions .0000 to .9999 (trailing zeros dropped, one digit kept) and of
@@ -159,9 +201,16 @@ def _json_numbers(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         tie = np.abs(np.abs(scaled - np.trunc(scaled)) - 0.5) <= np.abs(scaled) * 2.0**-51
         slow = ~(np.abs(units) < _WHOLE_LIMIT * 10_000) | tie
     units = np.where(slow, 0.0, units).astype(np.int64)
-    whole, fraction = np.divmod(np.abs(units), 10_000)
-    texts = np.strings.add(_WHOLES[whole], _FRACTIONS[fraction])
-    texts = np.where(units < 0, np.strings.add(b"-", texts), texts)
+    # Zero is most values of a sentence's channels (the face and mouth at rest): "0.0".
+    texts = np.full(len(units), b"0.0", dtype="S9")
+    moving = np.flatnonzero(units)
+    if moving.size:
+        some = units[moving]
+        whole, fraction = np.divmod(np.abs(some), 10_000)
+        part = np.strings.add(_WHOLES[whole], _FRACTIONS[fraction]).astype("S9")
+        negative = some < 0
+        part[negative] = np.strings.add(b"-", part[negative])
+        texts[moving] = part
     # An integer over 10**4, both exact in binary, divides to the double nearest the
     # decimal: the value round() gives and float() reads from the text.
     rounded = units / 1e4 + 0.0
@@ -175,6 +224,12 @@ def _json_numbers(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return texts, rounded
 
 
+@functools.lru_cache(maxsize=256)
+def _json_name(name: str) -> str:
+    # The same few channel names in every sentence.
+    return json.dumps(name)
+
+
 def _rounded_channels(channels) -> tuple[dict[str, np.ndarray], str]:
     """Every channel rounded to 4 decimals, and the JSON object of their lists.
 
@@ -185,11 +240,19 @@ def _rounded_channels(channels) -> tuple[dict[str, np.ndarray], str]:
     lengths = [len(channels[name]) for name in names]
     values = np.concatenate([np.asarray(channels[name], dtype=float) for name in names])
     texts, rounded = _json_numbers(values)
+    # A channel at rest (most of the face and mouth, most of the time) is all "0.0".
+    if all(lengths):
+        moving = np.add.reduceat(rounded != 0, np.cumsum([0, *lengths[:-1]])).tolist()
+    else:
+        moving = [True] * len(names)
     pieces, arrays, at = [], {}, 0
-    for name, length in zip(names, lengths, strict=True):
+    for name, length, moves in zip(names, lengths, moving, strict=True):
         arrays[name] = rounded[at : at + length]
-        body = b",".join(texts[at : at + length].tolist()).decode("ascii")
-        pieces.append(f"{json.dumps(name)}:[{body}]")
+        if moves:
+            body = b",".join(texts[at : at + length].tolist()).decode("ascii")
+        else:
+            body = ",".join(["0.0"] * length)
+        pieces.append(f"{_json_name(name)}:[{body}]")
         at += length
     return arrays, "{" + ",".join(pieces) + "}"
 

@@ -15,8 +15,9 @@ import sys
 import pytest
 
 #: Third-party (and our own) top-level packages a speak to BML, JSON and WAV may import
-#: (espeakng-loader's library and data are found without importing it, on Linux).
-SPEAK_PACKAGES = {"asa", "huge", "numpy", "lxml", "punkt"}
+#: (no lxml: the BML writer fills templates, huge.xmltext; espeakng-loader's library and data
+#: are found without importing it, on Linux).
+SPEAK_PACKAGES = {"asa", "huge", "numpy", "punkt"}
 #: Heavy standard-library packages the speak path must not load.
 HEAVY_STDLIB = {"unittest", "pydoc", "asyncio", "multiprocessing", "sqlite3", "email", "http"}
 #: Libraries that only other commands (train, evaluate, batch, plot, serve, tests) use.
