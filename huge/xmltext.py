@@ -11,7 +11,7 @@ of those stay exactly lxml's.
 
 from __future__ import annotations
 
-__all__ = ["attribute", "check_text", "text"]
+__all__ = ["attribute", "check_text", "checked_text", "text"]
 
 
 def _without_white(value: str, white: str) -> str:
@@ -84,6 +84,13 @@ def text(value: str) -> str:
     element = etree.Element("x")
     element.text = value
     return etree.tostring(element, encoding="unicode")[len("<x>") : -len("</x>")]
+
+
+def checked_text(value: str) -> str:
+    """``value`` as lxml writes it as the text of an element, for a piece of a text that
+    has passed :func:`check_text` (lxml writes every character of such a text as it is but
+    for its markup escapes, so nothing here needs lxml)."""
+    return _escaped(value, _TEXT_ESCAPES)
 
 
 def check_text(value: str) -> None:

@@ -429,7 +429,7 @@ def _references(ids: list[str], times: list[float], ts: list[float]) -> list[str
 
 
 class _Escapes:
-    """Attribute values and text as lxml escapes them in a UTF-8 file."""
+    """Attribute values as lxml escapes them in a UTF-8 file, each escaped once."""
 
     def __init__(self) -> None:
         self.attributes: dict[str, str] = {}
@@ -438,18 +438,6 @@ class _Escapes:
         if value not in self.attributes:
             self.attributes[value] = xmltext.attribute(value)
         return self.attributes[value]
-
-    @staticmethod
-    def text(value: str) -> str:
-        # libxml2 escapes these in text content (the text was checked: xmltext.check_text).
-        if not value:
-            return value
-        return (
-            value.replace("&", "&amp;")
-            .replace("<", "&lt;")
-            .replace(">", "&gt;")
-            .replace("\r", "&#13;")
-        )
 
 
 class _Tag:
@@ -611,7 +599,7 @@ def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Nod
         speech = root.add("speech", speech_attributes)
         holder = speech.add("text") if bml else speech
         xmltext.check_text(text)  # every piece of text below is part of it
-        holder.text = _Escapes.text(text[: spans[0][0]] if spans else text)
+        holder.text = xmltext.checked_text(text[: spans[0][0]] if spans else text)
         marks: list = []
         tails: list[str] = []
         if words:
@@ -640,7 +628,7 @@ def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Nod
                 b'length="',
                 integer_chars(lengths),
                 b'"/>',
-                ragged_chars([_Escapes.text(tail).encode("utf-8") for tail in tails]),
+                ragged_chars([xmltext.checked_text(tail).encode("utf-8") for tail in tails]),
             ]
             last = [
                 f'<{tag} {key}="{prefix}{len(words)}" '.encode("ascii"),
@@ -648,7 +636,7 @@ def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Nod
                 b'time="',
                 Numbers([words[-1].end], 4),
                 b'"/>',
-                ragged_chars([_Escapes.text(text[spans[-1][1] :]).encode("utf-8")]),
+                ragged_chars([xmltext.checked_text(text[spans[-1][1] :]).encode("utf-8")]),
             ]
             marks = [(len(words), fields), (1, last)]
             sync_ids += [f"{prefix}{i}" for i in range(len(words) + 1)]

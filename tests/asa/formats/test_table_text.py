@@ -18,6 +18,7 @@ from asa.formats._common import (
     table_bytes,
 )
 from asa.formats.bml import _Escapes
+from huge import xmltext
 
 
 @pytest.fixture
@@ -171,7 +172,7 @@ def test_text_is_escaped_as_lxml_escapes_it(rng):
         element.text = text
         serialized = etree.tostring(element, encoding="UTF-8")
         inner = serialized[3:-4] if text else b""
-        assert _Escapes.text(text).encode("utf-8") == inner
+        assert xmltext.checked_text(text).encode("utf-8") == inner
         attribute = etree.Element("x")
         attribute.set("a", text)
         expected = etree.tostring(attribute, encoding="UTF-8")[6:-3]
