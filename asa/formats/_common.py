@@ -109,12 +109,14 @@ def _whole_chars(whole: np.ndarray, width: int) -> np.ndarray:
         low = rest - high * 10_000
         if k == 0:
             words = (
-                _LEADING[low] if chunks == 1 else np.where(high > 0, _PADDED[low], _LEADING[low])
+                _LEADING.take(low)
+                if chunks == 1
+                else np.where(high > 0, _PADDED.take(low), _LEADING.take(low))
             )
         else:
-            words = np.where(rest > 0, _LEADING[low], 0).astype("<u4")
+            words = np.where(rest > 0, _LEADING.take(low), 0).astype("<u4")
             if k < chunks - 1:
-                words = np.where(high > 0, _PADDED[low], words)
+                words = np.where(high > 0, _PADDED.take(low), words)
         out[:, 4 * (chunks - 1 - k) : 4 * (chunks - k)] = _bytes_of(words)
         rest = high
     return out[:, 4 * chunks - width :]
@@ -309,7 +311,7 @@ def _number_block(values: np.ndarray, chars: np.ndarray, layout: _Layout) -> np.
         else:
             chars[:, signs] = whole + ord("0")
     elif digits <= 4:
-        _put(chars, signs, _LEADING[whole] >> (8 * (4 - digits)), digits)
+        _put(chars, signs, _LEADING.take(whole) >> (8 * (4 - digits)), digits)
     else:
         chars[:, signs : signs + digits] = _whole_chars(whole.astype(np.int64), digits)
     if not decimals:
@@ -320,7 +322,9 @@ def _number_block(values: np.ndarray, chars: np.ndarray, layout: _Layout) -> np.
     fraction = magnitude - whole * scale
     chunks = -(-decimals // 4)
     if 4 * chunks != decimals:
-        fraction = fraction.astype(np.int64) * 10 ** (4 * chunks - decimals)  # 4-digit chunks
+        # Whole four-digit chunks; int32 holds two of them (far faster than int64 here).
+        kind = np.int32 if chunks <= 2 else np.int64
+        fraction = fraction.astype(kind, copy=False) * kind(10 ** (4 * chunks - decimals))
     parts = []
     for k in range(chunks):  # k = 0 is the lowest four digits
         if k < chunks - 1:
@@ -338,17 +342,17 @@ def _number_block(values: np.ndarray, chars: np.ndarray, layout: _Layout) -> np.
         for k in range(chunks - 1, -1, -1):
             part = parts[k]
             if later is None:
-                word = _TRIMMED[part]
+                word = _TRIMMED.take(part)
                 later = part > 0
             else:
-                word = np.where(later, _PADDED[part], _TRIMMED[part])
+                word = np.where(later, _PADDED.take(part), _TRIMMED.take(part))
                 later = later | (part > 0)
             if k > 0:
                 word = np.where(later, word, np.uint32(0))
             words.append(word)
         words.reverse()
     else:
-        words = [_PADDED[part] for part in parts]
+        words = [_PADDED.take(part) for part in parts]
     for k, word in enumerate(words):
         count = min(4, decimals - 4 * k)
         _put(chars, point + 1 + 4 * k, word, count)
@@ -456,15 +460,22 @@ def integer_chars(values: np.ndarray, *, digits: int = 1) -> np.ndarray:
         if width == 1:
             out[:, signs] = magnitude + ord("0")
         elif width <= 4:
-            _put(out, signs, (_LEADING[magnitude] | np.uint32(zeros)) >> (8 * (4 - width)), width)
+            _put(
+                out,
+                signs,
+                (_LEADING.take(magnitude) | np.uint32(zeros)) >> (8 * (4 - width)),
+                width,
+            )
         elif width <= 8 and digits <= 4:
             # Two four-digit chunks: the high one NUL-padded, the low one zero-padded
             # under it (or NUL-padded, with the zeros of `digits`, where there is none).
             high = magnitude // 10_000
             low = magnitude - high * 10_000
             above = high > 0
-            _put(out, signs, np.where(above, _LEADING[high], 0) >> (8 * (8 - width)), width - 4)
-            words = np.where(above, _PADDED[low], _LEADING[low] | np.uint32(zeros))
+            _put(
+                out, signs, np.where(above, _LEADING.take(high), 0) >> (8 * (8 - width)), width - 4
+            )
+            words = np.where(above, _PADDED.take(low), _LEADING.take(low) | np.uint32(zeros))
             _put(out, signs + width - 4, words, 4)
         else:
             body = _whole_chars(magnitude, width)
@@ -675,16 +686,14 @@ def _table_chunks(fields: Sequence[np.ndarray | bytes], n: int):
         for start, size in _word_pieces(width)
     ]
     numbers = [(offset, field) for offset, field in slots if isinstance(field, Numbers)]
-    dense = None  # whether NULs are many (decided on the first block)
-    reused = None
+    dense = None  # whether NULs are many (decided on the first block that has some)
+    spare = None  # the buffer of a block whose text went out NUL-deleted (a new object)
     for begin in range(0, n, step):
         end = min(begin + step, n)
-        if slots and end - begin == step:
-            # Every slot is written whole in every block and the text handed on is a new
-            # object (the NULs deleted), so one block's buffer serves every block.
-            if reused is None:
-                reused = template * step
-            buffer = reused
+        if spare is not None and end - begin == step:
+            # Every slot is written whole in every block, so the buffer of a block handed
+            # on as a copy (its NULs deleted) serves the next one as it is.
+            buffer = spare
         else:
             buffer = template * (end - begin)
         block = np.frombuffer(buffer, dtype=np.uint8).reshape(end - begin, len(template))
@@ -699,7 +708,10 @@ def _table_chunks(fields: Sequence[np.ndarray | bytes], n: int):
             rows = block[:, source : source + size]
             block[:, target : target + size].view(kind)[:, 0] = rows.view(kind)[:, 0]
         del block  # the buffer is not resized under numpy's view
-        if not slots:
+        # A block without padding (every number of a column as wide: Live Link's take) is
+        # its own text and goes out as it is; one memchr tells, and stops at a first NUL.
+        if not slots or buffer.find(0) < 0:
+            spare = None
             yield buffer
             continue
         if dense is None:
@@ -709,6 +721,7 @@ def _table_chunks(fields: Sequence[np.ndarray | bytes], n: int):
             sample = min(len(buffer), _SAMPLE)
             dense = buffer.count(0, 0, sample) * _NUL_SHARE > sample
         yield buffer.translate(None, b"\0") if dense else buffer.replace(b"\0", b"")
+        spare = buffer if end - begin == step else None
 
 
 def resample(channels: np.ndarray, *, fps: float, times: np.ndarray) -> np.ndarray:

@@ -19,6 +19,15 @@ and ``gaze_pitch`` in radians with the head's signs; eye roll stays 0.
 - ``Timecode`` is written as the app writes it, ``HH:MM:SS:FF.mmm``: frames ``FF`` counted at
   the timecode rate (the fps rounded to a whole number) and the sub-frame fraction in
   thousandths, starting at ``00:00:00:00.000``.
+- Numbers: the blend shapes' 0-1 weights with six decimals (``0.094158``); every angle
+  (head and eyes) in nine bytes whatever its sign (below 10 radians), six decimals and, after
+  those of a number that is not negative, a padding ``0`` (``-0.040386``, ``0.0403860``;
+  :func:`angle_text`). The precision is six decimals for both; the fixed width lets a take
+  go out without a pass that deletes padding (0.2 ms of every megabyte of the take). Unreal's
+  importer of these takes (``ULiveLinkFaceImporterFactory::FactoryCreateText``, the
+  LiveLinkFaceImporter plugin) splits each line at the commas and reads every value with
+  ``FCString::Atof``, which, as C's ``atof``, takes any number of decimals; the app itself
+  writes its values with as many digits as each needs.
 - Head rotations are in radians (ARKit gives the face anchor's rotation in radians; readers
   such as importers of these takes treat them as radians). Signs follow our convention
   (:mod:`huge.gestures`): yaw positive = to the speaker's left, pitch positive = nose up,
@@ -44,10 +53,13 @@ from typing import IO, Any
 import numpy as np
 
 from asa.formats._common import (
+    Numbers,
     Resampler,
     check_options,
     integer_chars,
+    num,
     number_columns,
+    ragged_chars,
     table_bytes,
     write_table,
 )
@@ -63,10 +75,13 @@ __all__ = [
     "HEADER",
     "HEAD_COLUMNS",
     "MOUTH_SHAPES",
+    "angle_text",
     "frame_values",
     "timecode",
     "write",
 ]
+
+_WORDS = {8: np.uint64, 4: np.uint32, 2: np.uint16, 1: np.uint8}
 
 #: Frames per second of a take as the Live Link Face app records it.
 DEFAULT_FPS = 60.0
@@ -221,16 +236,84 @@ def write(script: Script, stream: IO[bytes], **options: Any) -> None:
         frames = np.arange(begin, min(begin + step, n_frames))
         columns = take.columns(frames / fps)
         # Every column is formatted once (the left and right shapes of a pair share theirs).
-        texts = dict(zip(columns, number_columns(list(columns.values()), 6), strict=True))
+        texts = _column_texts(columns)
         fields = [*_timecode_fields(frames, fps=fps), f",{_COUNT}".encode()]
         for name in HEADER[2:]:
             key = _SOURCES.get(name)
-            fields += [b",", texts[key] if key in texts else _ZERO]
+            fields += [b",", texts[key] if key in texts else _ZEROS[name]]
         fields.append(b"\n")
         write_table(stream, fields, frames.size)
 
 
 _FRAMES_PER_BLOCK = 8192
+
+
+def _column_texts(columns: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """The padded rows (:func:`table_bytes`) of every moving column, by source key.
+
+    Weights with six decimals; angles (keys ``angle:...``) as :func:`angle_text` writes them,
+    negative or not in nine bytes.
+    """
+    angles = [key for key in columns if key.startswith("angle:")]
+    others = [key for key in columns if not key.startswith("angle:")]
+    texts = dict(zip(others, number_columns([columns[k] for k in others], 6), strict=True))
+    if angles:
+        values = [columns[k] for k in angles]
+        chars = _angle_chars(np.concatenate(values))
+        begin = 0
+        for key, column in zip(angles, values, strict=True):
+            texts[key] = chars[begin : begin + column.size]
+            begin += column.size
+    return texts
+
+
+def _angle_chars(radians: np.ndarray) -> np.ndarray:
+    """Padded rows of :func:`angle_text` of every angle (one pass of :class:`Numbers`)."""
+    numbers = Numbers(radians, 6)
+    if not numbers.layout.plain:  # non-finite or huge: Python writes every one
+        return ragged_chars([angle_text(v).encode("ascii") for v in radians.tolist()])
+    chars = numbers.chars()
+    if not numbers.layout.signs:
+        return np.pad(chars, ((0, 0), (0, 1)), constant_values=ord("0"))
+    # A signed layout: the sign's byte leads every row, a NUL where the number is not
+    # negative; that one drops its NUL and takes the padding zero at its end instead.
+    if numbers.layout.digits == 1:
+        negative = chars[:, 0] == ord("-")
+    else:  # a shorter whole part is NUL-padded after the sign, and a tie Python wrote before it
+        negative = (chars == ord("-")).any(axis=1)
+    # Row by row as 8-byte words and a last byte (numpy's where on bytes is far slower).
+    width = chars.shape[1]
+    out = np.empty_like(chars)
+    begin = 0
+    while begin < width - 1:
+        size = next(size for size in _WORDS if size <= width - 1 - begin)
+        kind = _WORDS[size]
+        kept = chars[:, begin : begin + size].view(kind)[:, 0]
+        moved = chars[:, begin + 1 : begin + 1 + size].view(kind)[:, 0]
+        out[:, begin : begin + size].view(kind)[:, 0] = np.where(negative, kept, moved)
+        begin += size
+    out[:, -1] = np.where(negative, chars[:, -1], np.uint8(ord("0")))
+    return out
+
+
+def angle_text(radians: float) -> str:
+    """The text of an angle in the take: six decimals (as :func:`asa.formats._common.num`),
+    and a padding ``0`` after those of a number that is not negative, so that negative or not
+    (and below 10 radians) every angle takes nine bytes.
+
+    What :func:`write` writes for every head and eye angle, one at a time (its definition).
+    """
+    text = num(radians, 6)
+    return text if text.startswith("-") else text + "0"
+
+
+#: The text of each column where nothing moves it: an angle is written as angle_text writes it.
+_ZEROS = {
+    name: angle_text(0.0).encode("ascii")
+    if name in EYE_COLUMNS or name in dict(HEAD_COLUMNS)
+    else _ZERO
+    for name in HEADER[2:]
+}
 
 
 class _Take:

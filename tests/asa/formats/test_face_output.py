@@ -96,7 +96,9 @@ def test_livelink_face_columns_in_the_apps_order(face_script):
     assert float(frown["BrowDownRight"]) == pytest.approx(0.5, abs=0.01)
     gaze = max(rows, key=lambda r: float(r["LeftEyeYaw"]))
     assert float(gaze["LeftEyeYaw"]) == pytest.approx(math.radians(10 / math.sqrt(2)), abs=1e-4)
-    assert gaze["RightEyeYaw"] == gaze["LeftEyeYaw"] and gaze["LeftEyeRoll"] == "0.000000"
+    assert (
+        gaze["RightEyeYaw"] == gaze["LeftEyeYaw"] and gaze["LeftEyeRoll"] == "0.0000000"
+    )  # an angle: nine bytes
     assert float(gaze["LeftEyePitch"]) > 0
     # Shapes the face does not drive stay 0.
     assert all(r["JawOpen"] == "0.000000" and r["EyeLookUpLeft"] == "0.000000" for r in rows)

@@ -79,3 +79,17 @@ def test_optional_integers_mark_none_and_keep_every_integer_exact():
     assert numbers.tolist() == [big, 0] and missing.tolist() == [False, True]
     numbers, missing = optional_integers([])
     assert numbers.size == 0 and missing.size == 0
+
+
+@pytest.mark.parametrize("short_first", [True, False])
+def test_blocks_with_and_without_padding_each_keep_their_text(monkeypatch, short_first):
+    # Two-digit integers: the rows of 1..9 are padded, those of 10..99 are not, so some
+    # blocks go out as they are and others NUL-deleted; none may change another's text.
+    values = np.concatenate([np.full(40, 7), np.full(40, 42)])
+    if not short_first:
+        values = values[::-1].copy()
+    monkeypatch.setattr(common, "_TABLE_BLOCK", 40)  # ten rows of four bytes a block
+    kept = RenderedOutput()
+    write_table(kept, [integer_chars(values), b",\n"], values.size)
+    assert kept.getvalue() == "".join(f"{v},\n" for v in values.tolist()).encode()
+    assert len({id(piece.obj) for piece in kept.pieces}) == len(kept.pieces) == 8
