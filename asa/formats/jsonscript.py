@@ -103,16 +103,25 @@ def _floats(values, decimals: int = 4) -> Numbers:
 
 def _texts(values: Sequence[str]) -> np.ndarray:
     """json's text (``ensure_ascii=False``) of every string, as padded rows."""
-    codes: dict[str, int] = {}
-    index = [codes.setdefault(v, len(codes)) for v in values]
+    codes = dict.fromkeys(values)
+    for code, value in enumerate(codes):
+        codes[value] = code
+    index = np.fromiter(map(codes.__getitem__, values), dtype=np.intp, count=len(values))
     # json.dumps(ensure_ascii=False) writes a string as encode_basestring does (in C).
-    return choice_chars([encode_basestring(v).encode("utf-8") for v in codes], np.array(index))
+    return choice_chars([encode_basestring(v).encode("utf-8") for v in codes], index)
 
 
 def _integers(values: Sequence[int | None]) -> np.ndarray:
     """json's text of every integer, ``null`` for None, as padded rows."""
     if None not in values:
         return integer_chars(np.array(values, dtype=np.int64))
+    codes = dict.fromkeys(values)
+    if len(codes) <= _FEW:
+        # A few distinct values (a phoneme's stress): each written once and chosen per row.
+        for code, value in enumerate(codes):
+            codes[value] = code
+        index = np.fromiter(map(codes.__getitem__, values), dtype=np.intp, count=len(values))
+        return choice_chars([b"null" if v is None else b"%d" % v for v in codes], index)
     numbers, missing = optional_integers(values)
     chars = integer_chars(numbers)
     width = max(chars.shape[1], 4)
@@ -121,6 +130,9 @@ def _integers(values: Sequence[int | None]) -> np.ndarray:
     out[missing] = 0
     out[missing, width - 4 :] = np.frombuffer(b"null", dtype=np.uint8)
     return out
+
+
+_FEW = 32
 
 
 _Text = list  # pieces of text (bytes or read-only views), written one after the other
@@ -254,8 +266,10 @@ def _channels(tracks: Tracks, names: list[str]) -> list[bytes | memoryview]:
     for indices in same_room(arrays, 4).values():
         members = [names[i] for i in indices]
         separators = np.empty((n * len(members), 2), dtype=np.uint8)
-        separators[:] = np.frombuffer(b", ", dtype=np.uint8)
-        separators[n - 1 :: n] = np.frombuffer(b"\n\0", dtype=np.uint8)
+        # As two-byte words: a fill of short rows byte by byte is several times slower.
+        words = separators.view("<u2")[:, 0]
+        words[:] = int.from_bytes(b", ", "little")
+        words[n - 1 :: n] = int.from_bytes(b"\n\0", "little")
         samples = _floats(np.concatenate([tracks.channels[c] for c in members]))
         table = table_bytes([samples, separators], n * len(members))
         view, begin = memoryview(table), 0
