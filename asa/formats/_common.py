@@ -32,6 +32,7 @@ __all__ = [
     "optional_integers",
     "ragged_chars",
     "resample",
+    "rounded",
     "same_room",
     "script_from_parts",
     "spans_fit",
@@ -357,6 +358,37 @@ def _number_block(values: np.ndarray, chars: np.ndarray, layout: _Layout) -> np.
         count = min(4, decimals - 4 * k)
         _put(chars, point + 1 + 4 * k, word, count)
     return where
+
+
+def rounded(values: np.ndarray, decimals: int) -> np.ndarray:
+    """``float(num(v, decimals))`` of every value at once: what a reader of the text gets.
+
+    The rounded units over ``10 ** decimals`` are the double nearest the text's decimal
+    value, which is what ``float`` of the text gives; values within float64's error of a
+    rounding tie, huge and non-finite ones go through :func:`num`.
+
+    Parameters
+    ----------
+    values : ndarray of float, shape (n,)
+    decimals : int
+
+    Returns
+    -------
+    ndarray of float, shape (n,)
+        Never -0.0 (as ``num`` never writes ``-0``).
+    """
+    values = np.asarray(values, dtype=float).reshape(-1)
+    factor = 10.0**decimals
+    with np.errstate(invalid="ignore", over="ignore"):
+        scaled = values * factor
+        units = np.rint(scaled)
+        magnitude = np.abs(scaled)
+        slow = ~(magnitude < _EXACT_LIMIT) | (np.abs(scaled - units) >= 0.5 - magnitude * 2.0**-51)
+        out = units / factor + 0.0
+    if slow.any():
+        where = np.flatnonzero(slow)
+        out[where] = [float(num(v, decimals)) for v in values[where].tolist()]
+    return out
 
 
 def same_room(columns: Sequence[np.ndarray], decimals: int) -> dict[tuple, list[int]]:

@@ -90,13 +90,14 @@ from asa.formats._common import (
     Numbers,
     check_options,
     choice_chars,
-    fixed_text,
     integer_chars,
     locate,
     merged_meta,
     num,
+    number_chars,
     optional_integers,
     ragged_chars,
+    rounded,
     script_from_parts,
     spans_fit,
     speech_from_words,
@@ -410,22 +411,28 @@ def _resolved(field):
     return field
 
 
-def _references(ids: list[str], times: list[float], ts: list[float]) -> list[str]:
-    """:func:`_reference` of every time in ``ts`` at once."""
+def _references(ids: list[str], times: list[float], ts: list[float]) -> np.ndarray:
+    """:func:`_reference` of every time in ``ts`` at once, as padded rows (ASCII and NULs)."""
     if not ts:
-        return []
-    rounded = fixed_text(np.array(ts), 4).astype(float)
-    index = np.maximum(np.searchsorted(np.array(times), rounded, side="right") - 1, 0)
-    offsets = fixed_text(rounded - np.array(times)[index], 4).tolist()
-    zero = num(0.0, 4).encode("ascii")
-    out = []
-    for i, offset in zip(index.tolist(), offsets, strict=True):
-        if offset == zero:
-            out.append(f"s1:{ids[i]}")
-        else:
-            sign = "" if offset.startswith(b"-") else "+"
-            out.append(f"s1:{ids[i]}{sign}{offset.decode('ascii')}")
-    return out
+        return np.zeros((0, 0), dtype=np.uint8)
+    points = rounded(np.array(ts, dtype=float), 4)
+    syncs = np.array(times, dtype=float)
+    index = np.maximum(np.searchsorted(syncs, points, side="right") - 1, 0)
+    offsets = points - syncs[index]
+    written = rounded(offsets, 4)  # the offset as its text says: none where that is zero
+    digits = number_chars(offsets, 4)
+    digits[written == 0.0] = 0
+    # "+" before an offset after the sync (before the first word one is negative: its "-").
+    sign = np.where(written > 0.0, np.uint8(ord("+")), np.uint8(0))[:, None]
+    head = np.broadcast_to(np.frombuffer(b"s1:", dtype=np.uint8), (len(ts), 3))
+    names = choice_chars([i.encode("ascii") for i in ids], index)
+    return np.concatenate([head, names, sign, digits], axis=1)
+
+
+def _texts_of(rows: np.ndarray) -> list[str]:
+    """The ASCII texts of padded rows (their NULs dropped)."""
+    n = rows.shape[0]
+    return bytes(table_bytes([rows, b"\n"], n)).decode("ascii").split("\n")[:n]
 
 
 class _Escapes:
@@ -463,6 +470,13 @@ def _choice(values: list[str]) -> np.ndarray:
 
 def _optional(name: str, values: Sequence[int | None]) -> np.ndarray:
     """`` name="value"`` where a value is given, nothing (NULs) where it is None."""
+    distinct = dict.fromkeys(values)
+    if len(distinct) <= _FEW:
+        # A few distinct values (a phoneme's stress): each written once and chosen per row.
+        texts = [b"" if v is None else f' {name}="{int(v)}"'.encode("ascii") for v in distinct]
+        codes = {value: i for i, value in enumerate(distinct)}
+        index = np.fromiter(map(codes.__getitem__, values), dtype=np.intp, count=len(values))
+        return choice_chars(texts, index)
     numbers, missing = optional_integers(values)
     present = ~missing
     digits = integer_chars(numbers)
@@ -474,6 +488,9 @@ def _optional(name: str, values: Sequence[int | None]) -> np.ndarray:
     out[:, -1] = ord('"')
     out[~present] = 0
     return out
+
+
+_FEW = 32
 
 
 def _viseme_notes(cues: list) -> list:
@@ -552,8 +569,8 @@ def _smartbody_lips(script: Script, cues: list) -> list:
         return []
     # From the times as written, so a file read back (its phonemes rounded) writes the
     # same bytes.
-    start = fixed_text(cues.starts[spoken], 4).astype(float)
-    end = fixed_text(cues.ends[spoken], 4).astype(float)
+    start = rounded(cues.starts[spoken], 4)
+    end = rounded(cues.ends[spoken], 4)
     quarter = (end - start) / 4
     fields = [
         b'<lips viseme="',
@@ -641,7 +658,7 @@ def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Nod
             marks = [(len(words), fields), (1, last)]
             sync_ids += [f"{prefix}{i}" for i in range(len(words) + 1)]
             starts = [w.start for w in words] + [words[-1].end]
-            sync_times = fixed_text(np.array(starts, dtype=float), 4).astype(float).tolist()
+            sync_times = rounded(np.array(starts, dtype=float), 4).tolist()
         # Inside text lxml indents nothing: the marks follow one another as they are.
         mixed = bool(holder.text) or any(tails) or bool(text[spans[-1][1] :] if spans else "")
         holder.run(marks, mixed=mixed)
@@ -675,7 +692,7 @@ def _heads(gestures: list[Gesture], dialect: str, ids: list[str], times: list[fl
     if ids:
         references = _references(ids, times, points)
     else:
-        references = [t.decode("ascii") for t in fixed_text(np.array(points), 4).tolist()]
+        references = number_chars(np.array(points, dtype=float), 4)
 
     def texts(values: list[str]) -> np.ndarray:
         return ragged_chars([v.encode("ascii") for v in values])
@@ -687,11 +704,11 @@ def _heads(gestures: list[Gesture], dialect: str, ids: list[str], times: list[fl
         f'" {lexeme}="'.encode("ascii"),
         _choice([_lexeme(g, dialect) for g in gestures]),
         b'" start="',
-        texts(references[:n]),
+        references[:n],
         b'" stroke="',
-        texts(references[n : 2 * n]),
+        references[n : 2 * n],
         b'" end="',
-        texts(references[2 * n :]),
+        references[2 * n :],
         b'" amount="',
         texts([_amount(g, dialect) for g in gestures]),
     ]
@@ -744,7 +761,7 @@ def _face_behaviours(
         return None
 
     def texts(values, decimals: int) -> list[str]:
-        return [v.decode("ascii") for v in fixed_text(np.array(values, dtype=float), decimals)]
+        return _texts_of(number_chars(np.array(values, dtype=float), decimals))
 
     amplitude = texts([g.amplitude for g in gestures], 3)
     starts = texts([g.start for g in gestures], 4)
@@ -776,7 +793,7 @@ def _face_behaviours(
             )
     times = [t for element in points for _, t in element]
     if sync_ids:
-        references = iter(_references(sync_ids, sync_times, times))
+        references = iter(_texts_of(_references(sync_ids, sync_times, times)))
     else:
         references = iter(texts(times, 4))
     at = [{name: next(references) for name, _ in element} for element in points]

@@ -15,6 +15,7 @@ from asa.formats._common import (
     number_chars,
     number_columns,
     resample,
+    rounded,
     table_bytes,
 )
 from asa.formats.bml import _Escapes
@@ -206,7 +207,7 @@ def test_the_digit_tables_hold_the_four_digit_texts():
 
 
 def test_sync_references_made_at_once_are_each_references_own(rng):
-    from asa.formats.bml import _reference, _references
+    from asa.formats.bml import _reference, _references, _texts_of
 
     for _ in range(30):
         n = int(rng.integers(1, 60))
@@ -215,4 +216,18 @@ def test_sync_references_made_at_once_are_each_references_own(rng):
         queries = np.concatenate(
             [rng.random(50) * 32 - 1, times[: n // 2], np.array(times[: n // 3]) + 5e-5]
         ).tolist()
-        assert _references(ids, times, queries) == [_reference(ids, times, t) for t in queries]
+        made = _texts_of(_references(ids, times, queries))
+        assert made == [_reference(ids, times, t) for t in queries]
+
+
+@pytest.mark.parametrize("decimals", [0, 1, 3, 4, 6])
+def test_rounded_values_are_the_floats_of_their_texts(rng, decimals):
+    values = _values(rng)
+    expected = [float(num(v, decimals)) for v in values.tolist()]
+    got = rounded(values, decimals)
+    assert got.tolist() == expected
+    assert not np.signbit(got[got == 0.0]).any()  # never -0.0, as num never writes "-0"
+    special = np.array([np.inf, -np.inf, np.nan, 1e300, -0.0])
+    assert [repr(v) for v in rounded(special, 4).tolist()] == [
+        repr(float(num(v, 4))) for v in special.tolist()
+    ]
