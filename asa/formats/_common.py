@@ -604,17 +604,6 @@ def strings_chars(strings: Sequence[bytes]) -> np.ndarray:
 _SAMPLE = 1 << 16
 _NUL_SHARE = 20  # above one NUL in this many bytes translate() wins (measured: 15-25)
 _TABLE_BLOCK = 1 << 20  # bytes of a block of rows (a thousand or more; half the L2 cache)
-_WORDS = {8: np.uint64, 4: np.uint32, 2: np.uint16, 1: np.uint8}
-
-
-def _word_pieces(width: int) -> list[tuple[int, int]]:
-    """(start, size) of the 8-, 4-, 2- and 1-byte words that make up ``width`` bytes."""
-    pieces, start = [], 0
-    for size in (8, 4, 2, 1):
-        while width - start >= size:
-            pieces.append((start, size))
-            start += size
-    return pieces
 
 
 def table_bytes(
@@ -706,16 +695,16 @@ def _table_chunks(fields: Sequence[np.ndarray | bytes], n: int):
     # faster than numpy's copy of short byte rows.
     step = max(1, min(_BLOCK, _TABLE_BLOCK // len(template)))
     step = -(-n // -(-n // step))  # blocks of equal size: no last block of a few rows
+    # Each row's text of a field is copied as one item (a numpy void of its width): one
+    # strided copy per field, several times faster than numpy's copy of short byte rows
+    # and than words of 8, 4, 2 and 1 bytes, which rows of odd widths leave unaligned.
     pieces = [
-        (offset + start, start, size, field)
+        (offset, _row_items(field), np.dtype((np.void, field.shape[1])))
         for offset, field in slots
-        if not isinstance(field, Numbers)
-        for start, size in _word_pieces(field.shape[1])
+        if not isinstance(field, Numbers) and field.shape[1]
     ]
     copied = [
-        (offset + start, source + start, size)
-        for offset, source, width in copies
-        for start, size in _word_pieces(width)
+        (offset, source, np.dtype((np.void, width))) for offset, source, width in copies if width
     ]
     numbers = [(offset, field) for offset, field in slots if isinstance(field, Numbers)]
     dense = None  # whether NULs are many (decided on the first block that has some)
@@ -731,14 +720,11 @@ def _table_chunks(fields: Sequence[np.ndarray | bytes], n: int):
         block = np.frombuffer(buffer, dtype=np.uint8).reshape(end - begin, len(template))
         for offset, field in numbers:
             field.render(block[:, offset : offset + field.width], begin, end)
-        for target, start, size, chars in pieces:
-            kind = _WORDS[size]
-            rows = chars[begin:end, start : start + size]
-            block[:, target : target + size].view(kind)[:, 0] = rows.view(kind)[:, 0]
-        for target, source, size in copied:
-            kind = _WORDS[size]
-            rows = block[:, source : source + size]
-            block[:, target : target + size].view(kind)[:, 0] = rows.view(kind)[:, 0]
+        for target, items, kind in pieces:
+            block[:, target : target + kind.itemsize].view(kind)[:, 0] = items[begin:end]
+        for target, source, kind in copied:
+            rows = block[:, source : source + kind.itemsize].view(kind)[:, 0]
+            block[:, target : target + kind.itemsize].view(kind)[:, 0] = rows
         del block  # the buffer is not resized under numpy's view
         # A block without padding (every number of a column as wide: Live Link's take) is
         # its own text and goes out as it is; one memchr tells, and stops at a first NUL.
@@ -754,6 +740,13 @@ def _table_chunks(fields: Sequence[np.ndarray | bytes], n: int):
             dense = buffer.count(0, 0, sample) * _NUL_SHARE > sample
         yield buffer.translate(None, b"\0") if dense else buffer.replace(b"\0", b"")
         spare = buffer if end - begin == step else None
+
+
+def _row_items(chars: np.ndarray) -> np.ndarray:
+    """Padded rows as one numpy void item each (shape (n,)), copied if need be to do so."""
+    if chars.strides[1] != 1:
+        chars = np.ascontiguousarray(chars)
+    return chars.view(np.dtype((np.void, chars.shape[1])))[:, 0]
 
 
 def resample(channels: np.ndarray, *, fps: float, times: np.ndarray) -> np.ndarray:

@@ -281,7 +281,8 @@ def _angle_chars(radians: np.ndarray) -> np.ndarray:
         negative = chars[:, 0] == ord("-")
     else:  # a shorter whole part is NUL-padded after the sign, and a tie Python wrote before it
         negative = (chars == ord("-")).any(axis=1)
-    # Row by row as 8-byte words and a last byte (numpy's where on bytes is far slower).
+    # Row by row as 8-, 4-, 2- and 1-byte words and the last byte: the negative rows as
+    # they are, the others one byte to the front with the padding zero after them.
     width = chars.shape[1]
     out = np.empty_like(chars)
     begin = 0
