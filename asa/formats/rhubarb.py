@@ -33,7 +33,7 @@ from typing import IO, Any
 import numpy as np
 
 from asa.errors import FormatError
-from asa.formats._common import check_options
+from asa.formats._common import Numbers, check_options, choice_chars, table_bytes
 from asa.lipsync import Cue, rhubarb_table
 from asa.lipsync.tables import RHUBARB_SHAPES
 from asa.script import Script
@@ -72,19 +72,31 @@ def write(script: Script, stream: IO[bytes], **options: Any) -> None:
     starts = np.rint(cues.starts * 100).astype(np.int64)
     ends = np.rint(cues.ends * 100).astype(np.int64)
     kept = np.flatnonzero(ends > starts)
-    values = [cues.values[i] for i in kept.tolist()]
-    firsts = [i for i in range(len(values)) if i == 0 or values[i] != values[i - 1]]
-    lasts = [i - 1 for i in firsts[1:]] + ([len(values) - 1] if values else [])
-    rows = list(
-        zip(
-            (starts[kept[firsts]] / 100).tolist(),
-            (ends[kept[lasts]] / 100).tolist(),
-            [values[i] for i in firsts],
-            strict=True,
-        )
+    shapes = list(dict.fromkeys(cues.values))
+    index = {shape: code for code, shape in enumerate(shapes)}
+    codes = np.fromiter(map(index.__getitem__, cues.values), dtype=np.intp, count=len(cues))
+    codes = codes[kept]
+    # A run of kept cues of one shape is one cue: from its first start to its last end.
+    firsts = np.flatnonzero(np.diff(codes, prepend=-1) != 0)
+    lasts = np.append(firsts[1:] - 1, codes.size - 1) if codes.size else firsts
+    begins = starts[kept[firsts]] / 100
+    finals = ends[kept[lasts]] / 100
+    last_end = float(finals[-1]) if finals.size else 0.0
+    duration = _cs(max(speech.duration, last_end))
+    # One row per cue (f"{start:.2f}", as every number of the table is written).
+    rows = table_bytes(
+        [
+            b'    { "start": ',
+            Numbers(begins, 2),
+            b', "end": ',
+            Numbers(finals, 2),
+            b', "value": "',
+            choice_chars([shape.encode("ascii") for shape in shapes], codes[firsts]),
+            b'" },\n',
+        ],
+        firsts.size,
     )
-    duration = _cs(max(speech.duration, rows[-1][1] if rows else 0.0))
-    lines = [f'    {{ "start": {a:.2f}, "end": {b:.2f}, "value": "{v}" }}' for a, b, v in rows]
+    cue_lines = bytes(rows[:-2]).decode("ascii") + "\n" if firsts.size else ""
     sound = json.dumps("" if opts["ref"] is None else str(opts["ref"]), ensure_ascii=False)
     text = (
         "{\n"
@@ -92,7 +104,7 @@ def write(script: Script, stream: IO[bytes], **options: Any) -> None:
         f'    "soundFile": {sound},\n'
         f'    "duration": {duration / 100:.2f}\n'
         "  },\n"
-        '  "mouthCues": [\n' + ",\n".join(lines) + ("\n" if lines else "") + "  ]\n}\n"
+        '  "mouthCues": [\n' + cue_lines + "  ]\n}\n"
     )
     stream.write(text.encode("utf-8"))
 
