@@ -1,6 +1,7 @@
 """How fast a command is from the first call: start-up, writers, memory (issue 17).
 
 Run: .venv/bin/python benchmarks/bench_start.py [--words 615] [--pairs 5] [--repeat 5]
+[--in-process] (the last: the in-process parts 5 and 6 alone, the writers and the backends)
 
 Every ratio is measured in this run, on this machine; peak RSS is each child process's own
 (``os.wait4``), in MB. The asa and huge packages are byte-compiled first (as ``pip install``
@@ -263,6 +264,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--words", type=int, default=615)
     parser.add_argument("--pairs", type=int, default=5, help="whole-process runs of each")
     parser.add_argument("--repeat", type=int, default=5, help="in-process repeats (best of)")
+    parser.add_argument(
+        "--in-process", action="store_true", help="only the in-process part (5 and 6)"
+    )
     args = parser.parse_args(argv)
     text = build_text(args.words)
     _compile_packages()
@@ -271,7 +275,8 @@ def main(argv: list[str] | None = None) -> int:
         text_file = cwd / "text.txt"
         text_file.write_text(text, encoding="utf-8")
         print(f"text: {len(text.split())} words; os.cpu_count() = {os.cpu_count()}")
-        bench_processes(text_file, cwd, args.pairs)
+        if not args.in_process:
+            bench_processes(text_file, cwd, args.pairs)
     bench_in_process(text, args.repeat)
     return 0
 

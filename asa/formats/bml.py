@@ -212,9 +212,15 @@ def _a(name: str) -> str:
 
 
 def _dominant(gesture: Gesture) -> str:
-    weights = gesture.weights
+    return _dominant_of(tuple(gesture.weights.items()))
+
+
+@functools.lru_cache(maxsize=256)
+def _dominant_of(weights: tuple[tuple[str, float], ...]) -> str:
+    # By the weights themselves (a few directions' worth), each looked at once.
     # Ties (diagonals) go to the first channel, pitch: a diagonal nod reads as a nod.
-    return max(CHANNELS, key=lambda c: (abs(weights.get(c, 0.0)), -CHANNELS.index(c)))
+    unit = dict(weights)
+    return max(CHANNELS, key=lambda c: (abs(unit.get(c, 0.0)), -CHANNELS.index(c)))
 
 
 def _lexeme(gesture: Gesture, dialect: str) -> str:
@@ -455,6 +461,15 @@ _TAG = _Tag()
 _PREFIX = _Tag()  # where an attribute of our namespace begins: the prefix goes there
 
 
+def _escaped_texts(texts: list[str]) -> np.ndarray:
+    """Padded rows of XML text pieces (lxml's escapes; the text between the words, most of
+    them alike): each distinct piece escaped once."""
+    distinct = list(dict.fromkeys(texts))
+    codes = {text: i for i, text in enumerate(distinct)}
+    index = np.fromiter(map(codes.__getitem__, texts), dtype=np.intp, count=len(texts))
+    return choice_chars([xmltext.checked_text(t).encode("utf-8") for t in distinct], index)
+
+
 def _escaped(values) -> list[bytes]:
     """Attribute values as lxml writes them in a UTF-8 file (escapes and all)."""
     return [xmltext.attribute(value).encode("utf-8") for value in values]
@@ -645,7 +660,7 @@ def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Nod
                 b'length="',
                 integer_chars(lengths),
                 b'"/>',
-                ragged_chars([xmltext.checked_text(tail).encode("utf-8") for tail in tails]),
+                _escaped_texts(tails),
             ]
             last = [
                 f'<{tag} {key}="{prefix}{len(words)}" '.encode("ascii"),
