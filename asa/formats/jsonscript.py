@@ -45,7 +45,7 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Mapping, Sequence
-from json.encoder import encode_basestring
+from json.encoder import encode_basestring, encode_basestring_ascii
 from typing import IO, Any
 
 import numpy as np
@@ -135,6 +135,11 @@ def _integers(values: Sequence[int | None]) -> np.ndarray:
 _FEW = 32
 
 
+def _key(name: str) -> str:
+    """``json.dumps(name)`` of a string (its C escaping, without an encoder made per call)."""
+    return encode_basestring_ascii(name)
+
+
 _Text = list  # pieces of text (bytes or read-only views), written one after the other
 
 
@@ -150,7 +155,7 @@ def _object_list(members: list[tuple[str, Any]], n: int, *, indent: int, extra=N
     fields: list[Any] = [f"{inner}{{\n".encode("ascii")]
     for i, (key, field) in enumerate(members):
         separator = "" if i == 0 else ",\n"
-        fields += [f"{separator}{member}{json.dumps(key)}: ".encode(), field]
+        fields += [f"{separator}{member}{_key(key)}: ".encode(), field]
     if extra is not None:
         fields.append(extra)
     fields.append(f"\n{inner}}},\n".encode("ascii"))
@@ -256,7 +261,7 @@ def _channels(tracks: Tracks, names: list[str]) -> list[bytes | memoryview]:
     """The pieces of the "channels" members: one line per channel, its samples in a list."""
     n = tracks.n_frames
     if not n:
-        lines = [f"      {json.dumps(name)}: []".encode() for name in names]
+        lines = [f"      {_key(name)}: []".encode() for name in names]
         return [b",\n".join(lines)]
     # The samples of channels whose numbers take the same room (a sign or not, digits of
     # the whole part) go in one table, each followed by ", " and the last of a channel by
@@ -280,7 +285,7 @@ def _channels(tracks: Tracks, names: list[str]) -> list[bytes | memoryview]:
     pieces: list[bytes | memoryview] = []
     for i, name in enumerate(names):
         opening = ",\n" if i else ""
-        pieces += [f"{opening}      {json.dumps(name)}: [".encode(), texts[name], b"]"]
+        pieces += [f"{opening}      {_key(name)}: [".encode(), texts[name], b"]"]
     return pieces
 
 
@@ -324,7 +329,7 @@ def write(script: Script, stream: IO[bytes], **options: Any) -> None:
     pieces: list[bytes | memoryview] = []
     begin = 0
     for key, text in lists.items():
-        mark = f"{json.dumps(key)}: {_MARKS[key]}".encode()
+        mark = f"{_key(key)}: {_MARKS[key]}".encode()
         at = head.index(mark, begin)
         pieces += [head[begin : at + len(mark) - len(str(_MARKS[key]))], *text]
         begin = at + len(mark)
