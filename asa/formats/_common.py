@@ -475,8 +475,12 @@ def integer_chars(values: np.ndarray, *, digits: int = 1) -> np.ndarray:
     -------
     ndarray of uint8, shape (n, width)
     """
-    values = np.asarray(values, dtype=np.int64).reshape(-1)
+    values = np.asarray(values).reshape(-1)
+    if values.dtype != np.int32:  # int32 is kept (its arithmetic is the faster), else int64
+        values = values.astype(np.int64)
     low, high = int(values.min(initial=0)), int(values.max(initial=0))
+    if low == -(2**31):  # no int32 magnitude for it
+        values = values.astype(np.int64)
     width = max(len(str(max(high, -low))), digits)
     signs = int(low < 0)
     chars = np.empty((values.size, signs + width), dtype=np.uint8)

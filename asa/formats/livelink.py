@@ -187,6 +187,8 @@ def _timecode_fields(frames: np.ndarray, *, fps: float) -> list[np.ndarray | byt
     rate = max(1, round(fps))
     # The same float64 operations as timecode(); np.rint rounds half to even as round() does.
     ticks = np.rint(frames / fps * rate * 1000).astype(np.int64)
+    if ticks.size and ticks[-1] < 2**31:  # ascending: int32 arithmetic is several times faster
+        ticks = ticks.astype(np.int32)
     frames_total, sub = np.divmod(ticks, 1000)
     seconds_total, ff = np.divmod(frames_total, rate)
     hh, rest = np.divmod(seconds_total, 3600)
