@@ -93,3 +93,22 @@ def test_blocks_with_and_without_padding_each_keep_their_text(monkeypatch, short
     write_table(kept, [integer_chars(values), b",\n"], values.size)
     assert kept.getvalue() == "".join(f"{v},\n" for v in values.tolist()).encode()
     assert len({id(piece.obj) for piece in kept.pieces}) == len(kept.pieces) == 8
+
+
+def test_fields_of_any_layout_are_copied_row_by_row():
+    # Broadcast, reversed, sliced and Fortran-ordered rows: each copied as one item a row.
+    rows = np.arange(15, dtype=np.uint8).reshape(5, 3) + ord("a")
+    wide = np.zeros((5, 7), dtype=np.uint8)
+    wide[:, 2:5] = rows
+    fields = [
+        np.broadcast_to(np.frombuffer(b"<>", dtype=np.uint8), (5, 2)),
+        rows[::-1],
+        wide[:, 2:5],
+        np.asfortranarray(rows),
+        np.zeros((5, 0), dtype=np.uint8),
+        b"\n",
+    ]
+    expected = b"".join(
+        b"<>" + bytes(rows[4 - i]) + bytes(rows[i]) + bytes(rows[i]) + b"\n" for i in range(5)
+    )
+    assert bytes(table_bytes(fields, 5)) == expected
