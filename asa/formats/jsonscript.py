@@ -57,6 +57,7 @@ from asa.formats._common import (
     choice_chars,
     integer_chars,
     merged_meta,
+    number_columns,
     optional_integers,
     same_room,
     script_from_parts,
@@ -163,7 +164,7 @@ def _object_list(members: list[tuple[str, Any]], n: int, *, indent: int, extra=N
     return [b"[\n", body[:-2], f"\n{' ' * indent}]".encode("ascii")]
 
 
-def _words(speech: Speech) -> _Text:
+def _words(speech: Speech, times: dict[str, np.ndarray]) -> _Text:
     words = speech.words
     if not words:
         return [b"[]"]
@@ -171,35 +172,31 @@ def _words(speech: Speech) -> _Text:
     text = [w.text for w in words]
     char_start = [w.char_start for w in words]
     char_end = [w.char_end for w in words]
-    start = [w.start for w in words]
-    end = [w.end for w in words]
     return _object_list(
         [
             ("text", _texts(text)),
             ("char_start", _integers([int(v) for v in char_start])),
             ("char_end", _integers([int(v) for v in char_end])),
-            ("start", _floats(start)),
-            ("end", _floats(end)),
+            ("start", times["word start"]),
+            ("end", times["word end"]),
         ],
         len(words),
         indent=4,
     )
 
 
-def _phonemes(speech: Speech) -> _Text:
+def _phonemes(speech: Speech, times: dict[str, np.ndarray]) -> _Text:
     phonemes = speech.phonemes
     if not phonemes:
         return [b"[]"]
     symbol = [p.symbol for p in phonemes]
-    start = [p.start for p in phonemes]
-    end = [p.end for p in phonemes]
     word = [p.word for p in phonemes]
     stress = [p.stress for p in phonemes]
     return _object_list(
         [
             ("symbol", _texts(symbol)),
-            ("start", _floats(start)),
-            ("end", _floats(end)),
+            ("start", times["phoneme start"]),
+            ("end", times["phoneme end"]),
             ("word", _integers(word)),
             ("stress", _integers(stress)),
         ],
@@ -208,22 +205,22 @@ def _phonemes(speech: Speech) -> _Text:
     )
 
 
-def _sentences(speech: Speech) -> _Text:
+def _sentences(speech: Speech, times: dict[str, np.ndarray]) -> _Text:
     sentences = speech.sentences
     if not sentences:
         return [b"[]"]
     fields = [
         b"      [\n        ",
-        _floats([a for a, _ in sentences]),
+        times["sentence start"],
         b",\n        ",
-        _floats([b for _, b in sentences]),
+        times["sentence end"],
         b"\n      ],\n",
     ]
     body = memoryview(table_bytes(fields, len(sentences))).toreadonly()
     return [b"[\n", body[:-2], b"\n    ]"]
 
 
-def _gestures(timeline: Timeline) -> _Text:
+def _gestures(timeline: Timeline, times: dict[str, np.ndarray]) -> _Text:
     gestures = timeline.gestures
     # Only multi-cycle gestures carry cycles and decay, so other scripts keep their bytes.
     extra = [
@@ -238,14 +235,38 @@ def _gestures(timeline: Timeline) -> _Text:
             ("type", _texts([g.kind for g in gestures])),
             ("direction", _texts([g.direction for g in gestures])),
             ("amplitude", _floats([g.amplitude for g in gestures], 3)),
-            ("start", _floats([g.start for g in gestures])),
-            ("end", _floats([g.end for g in gestures])),
-            ("peak", _floats([g.peak for g in gestures])),
+            ("start", times["gesture start"]),
+            ("end", times["gesture end"]),
+            ("peak", times["gesture peak"]),
         ],
         len(gestures),
         indent=4,
         extra=strings_chars([e.encode("utf-8") for e in extra]) if any(extra) else None,
     )
+
+
+def _times(speech: Speech, timeline: Timeline) -> dict[str, np.ndarray]:
+    """json's text of every time of the lists (seconds, 4 decimals) as padded rows, by name.
+
+    Made together (:func:`number_columns`): one formatting pass for the times of the words,
+    phonemes, sentences and gestures instead of one per list and member.
+    """
+    words, phonemes, gestures = speech.words, speech.phonemes, timeline.gestures
+    columns = {
+        "word start": [w.start for w in words],
+        "word end": [w.end for w in words],
+        "phoneme start": [p.start for p in phonemes],
+        "phoneme end": [p.end for p in phonemes],
+        "sentence start": [a for a, _ in speech.sentences],
+        "sentence end": [b for _, b in speech.sentences],
+        "gesture start": [g.start for g in gestures],
+        "gesture end": [g.end for g in gestures],
+        "gesture peak": [g.peak for g in gestures],
+    }
+    arrays = [np.asarray(values, dtype=float).reshape(-1) for values in columns.values()]
+    if not all(np.isfinite(a).all() for a in arrays):
+        raise ValueError("Out of range float values are not JSON compliant")
+    return dict(zip(columns, number_columns(arrays, 4, trim=True), strict=True))
 
 
 def _channel_names(tracks: Tracks) -> list[str]:
@@ -318,11 +339,12 @@ def write(script: Script, stream: IO[bytes], **options: Any) -> None:
     # numpy (_object_list), then put in their places; "tracks" is the last member and
     # follows by hand with one channel per line.
     head = json.dumps(document, indent=2, ensure_ascii=False, allow_nan=False).encode("utf-8")
+    times = _times(speech, script.timeline)
     lists = {
-        "words": _words(speech),
-        "phonemes": _phonemes(speech),
-        "sentences": _sentences(speech),
-        "gestures": _gestures(script.timeline),
+        "words": _words(speech, times),
+        "phonemes": _phonemes(speech, times),
+        "sentences": _sentences(speech, times),
+        "gestures": _gestures(script.timeline, times),
     }
     # The head is cut at its marks (in document order) and the lists go between the cuts,
     # so the long texts are never copied into a document that grows.
