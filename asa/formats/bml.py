@@ -95,6 +95,7 @@ from asa.formats._common import (
     merged_meta,
     num,
     number_chars,
+    number_columns,
     optional_integers,
     ragged_chars,
     rounded,
@@ -296,13 +297,13 @@ def write(script: Script, stream: IO[bytes], **options: Any) -> None:
     stream.write(b"".join(pieces))
 
 
-def _description(script: Script, cues: list) -> _Node:
+def _description(script: Script, cues: list, times: dict[str, np.ndarray]) -> _Node:
     # One child only: OpenBMLParser skips an unknown description's first element section.
     description = _Node("description", [("priority", "0"), ("type", ASA_NS)])
     timeline = description.add("asa:timeline", [("duration", num(script.timeline.duration, 4))])
     for name, value in merged_meta(script).items():
         timeline.add("asa:meta", [("name", name), ("value", value)])
-    timeline.run([*_viseme_notes(cues), *_phoneme_notes(script, cues)])
+    timeline.run([*_viseme_notes(cues, times), *_phoneme_notes(script, cues, times)])
     return description
 
 
@@ -508,7 +509,7 @@ def _optional(name: str, values: Sequence[int | None]) -> np.ndarray:
 _FEW = 32
 
 
-def _viseme_notes(cues: list) -> list:
+def _viseme_notes(cues: list, times: dict[str, np.ndarray]) -> list:
     """``<asa:viseme>`` per viseme cue, for the BML 1.0 and Greta dialects (a run's table)."""
     if not cues:
         return []
@@ -517,15 +518,15 @@ def _viseme_notes(cues: list) -> list:
         b'viseme value="',
         _choice(cues.values),
         b'" start="',
-        Numbers(cues.starts, 4),
+        times["viseme start"],
         b'" end="',
-        Numbers(cues.ends, 4),
+        times["viseme end"],
         b'"/>',
     ]
     return [(len(cues), fields)]
 
 
-def _phoneme_notes(script: Script, cues: list) -> list:
+def _phoneme_notes(script: Script, cues: list, times: dict[str, np.ndarray]) -> list:
     """``<asa:phoneme>`` per timed phoneme of a script with a mouth, so that reading the file
     back renders the same lip sync (BML itself carries no phonemes); a run's table."""
     phonemes = script.speech.phonemes
@@ -533,8 +534,6 @@ def _phoneme_notes(script: Script, cues: list) -> list:
         return []
     # One comprehension per field: several times faster than zip(*map(attrgetter(...))).
     symbol = [p.symbol for p in phonemes]
-    start = [p.start for p in phonemes]
-    end = [p.end for p in phonemes]
     word = [p.word for p in phonemes]
     stress = [p.stress for p in phonemes]
     fields = [
@@ -542,9 +541,9 @@ def _phoneme_notes(script: Script, cues: list) -> list:
         b'phoneme symbol="',
         _choice(symbol),
         b'" start="',
-        Numbers(start, 4),
+        times["phoneme start"],
         b'" end="',
-        Numbers(end, 4),
+        times["phoneme end"],
         b'"',
         _optional("word", word),
         _optional("stress", stress),
@@ -614,6 +613,10 @@ def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Nod
         attributes.append(("asa:duration", num(script.timeline.duration, 4)))
     root = _Node("bml", attributes)
     cues = _mouth_cues(script)  # once: the notes, the lips and the phonemes all ask
+    # A still head (--expressivity 0) has no behaviours.
+    moving = [g for g in script.timeline.gestures if g.amplitude != 0.0]
+    head_gestures = [g for g in moving if g.kind not in FACE_KINDS]
+    times = _times(script, cues, head_gestures)
 
     words = script.speech.words
     tag, key, prefix = _SYNC[dialect]
@@ -650,11 +653,11 @@ def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Nod
                 b'" ',
                 _PREFIX,
                 b'time="',
-                Numbers([w.start for w in words], 4),
+                times["word start"],
                 b'" ',
                 _PREFIX,
                 b'end="',
-                Numbers([w.end for w in words], 4),
+                times["word end"],
                 b'" ',
                 _PREFIX,
                 b'length="',
@@ -666,7 +669,7 @@ def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Nod
                 f'<{tag} {key}="{prefix}{len(words)}" '.encode("ascii"),
                 _PREFIX,
                 b'time="',
-                Numbers([words[-1].end], 4),
+                times["word end"][-1:],
                 b'"/>',
                 ragged_chars([xmltext.checked_text(text[spans[-1][1] :]).encode("utf-8")]),
             ]
@@ -679,23 +682,47 @@ def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Nod
         holder.run(marks, mixed=mixed)
         if dialect != "smartbody":
             # Greta skips a <description> inside the speech; the text around it stays.
-            speech.children.append(_description(script, cues))
+            speech.children.append(_description(script, cues, times))
 
     # Head behaviours (one table: a row per gesture), then the face's (built one by one).
-    # A still head (--expressivity 0) has no behaviours.
-    moving = [g for g in script.timeline.gestures if g.amplitude != 0.0]
-    heads = _heads([g for g in moving if g.kind not in FACE_KINDS], dialect, sync_ids, sync_times)
+    heads = _heads(head_gestures, dialect, sync_ids, sync_times, times)
     root.run([heads, _face_behaviours(script, dialect, sync_ids, sync_times)])
 
     if dialect == "smartbody":
         root.run(_smartbody_lips(script, cues))
         for name, value in merged_meta(script).items():
             root.add("asa:meta", [("name", name), ("value", value)])
-        root.run(_phoneme_notes(script, cues))
+        root.run(_phoneme_notes(script, cues, times))
     return root
 
 
-def _heads(gestures: list[Gesture], dialect: str, ids: list[str], times: list[float]) -> tuple:
+def _times(script: Script, cues, gestures: list[Gesture]) -> dict[str, np.ndarray]:
+    """The 4-decimal texts of the times the runs write (words, viseme cues, phonemes, head
+    gestures) as padded rows by name, made together (:func:`number_columns`): one pass of
+    formatting instead of one per run and attribute."""
+    words, phonemes = script.speech.words, script.speech.phonemes
+    columns = {
+        "word start": [w.start for w in words],
+        "word end": [w.end for w in words],
+        "viseme start": cues.starts if cues else [],
+        "viseme end": cues.ends if cues else [],
+        "phoneme start": [p.start for p in phonemes] if cues else [],
+        "phoneme end": [p.end for p in phonemes] if cues else [],
+        "head start": [g.start for g in gestures],
+        "head peak": [g.peak for g in gestures],
+        "head end": [g.end for g in gestures],
+    }
+    arrays = [np.asarray(values, dtype=float).reshape(-1) for values in columns.values()]
+    return dict(zip(columns, number_columns(arrays, 4), strict=True))
+
+
+def _heads(
+    gestures: list[Gesture],
+    dialect: str,
+    ids: list[str],
+    times: list[float],
+    formatted: dict[str, np.ndarray],
+) -> tuple:
     """The ``<head>`` behaviours of ``gestures`` as a run's table (rows, fields)."""
     n = len(gestures)
     if not n:
@@ -737,9 +764,9 @@ def _heads(gestures: list[Gesture], dialect: str, ids: list[str], times: list[fl
         ("type", _choice([g.kind for g in gestures])),
         ("direction", _choice([g.direction for g in gestures])),
         ("amplitude", Numbers([g.amplitude for g in gestures], 3)),
-        ("start", Numbers(starts, 4)),
-        ("peak", Numbers(peaks, 4)),
-        ("end", Numbers(ends, 4)),
+        ("start", formatted["head start"]),
+        ("peak", formatted["head peak"]),
+        ("end", formatted["head end"]),
     ):
         fields += [b'" ', _PREFIX, f'{name}="'.encode("ascii"), values]
     fields.append(b'"')
