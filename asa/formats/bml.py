@@ -806,9 +806,11 @@ def _face_behaviours(
         return _texts_of(number_chars(np.array(values, dtype=float), decimals))
 
     amplitude = texts([g.amplitude for g in gestures], 3)
-    starts = texts([g.start for g in gestures], 4)
-    peaks = texts([g.peak for g in gestures], 4)
-    ends = texts([g.end for g in gestures], 4)
+    n = len(gestures)
+    moments = texts(
+        [g.start for g in gestures] + [g.peak for g in gestures] + [g.end for g in gestures], 4
+    )
+    starts, peaks, ends = moments[:n], moments[n : 2 * n], moments[2 * n :]
     angles = texts([g.amplitude for g in gestures], 1)
     # Rounded from the amplitude as written, so a file read back writes the same bytes.
     amounts = texts([float(a) for a in amplitude], 2)
