@@ -19,6 +19,7 @@ A whole `asa speak` thus starts speaking before numpy and more than half of its 
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable, Iterable
 from dataclasses import replace
 from typing import TYPE_CHECKING
@@ -31,10 +32,12 @@ from asa.speech.types import Speech, TimedWord
 from huge.limits import check_duration
 
 if TYPE_CHECKING:
+    from concurrent.futures import Executor
+
     from asa.lexical.document import Document
     from asa.script import Script
 
-__all__ = ["check_fps", "rerender", "speak", "speak_analysed"]
+__all__ = ["check_fps", "rerender", "speak", "speak_analysed", "speak_overlapped"]
 
 
 def _check_text_duration(n_words: int, *, rate: float | None, timing) -> None:
@@ -125,35 +128,105 @@ def speak_analysed(
     settings = Settings() if settings is None else settings
     if changes:
         settings = settings.replace(**changes)
+    segmented, synthesis = _started(text, settings)
+    with synthesis:
+        # While espeak speaks: the code of the later stages, the model, the rest of the
+        # analysis.
+        for module in _LATER_STAGES:
+            importlib.import_module(module)
+        gesture_model = load_gesture_model(settings.model)
+        document = analyze_segmented(segmented, given=given)
+        if meanwhile is not None:
+            meanwhile()
+        speech = synthesis.speech()
+    return _scripted(speech, document, settings, gesture_model, frames=frames), document
+
+
+def speak_overlapped(
+    text: str,
+    settings: Settings,
+    *,
+    helper: Executor,
+    given: Iterable[str] = (),
+    frames: bool = True,
+) -> tuple[Script, Document]:
+    """:func:`speak_analysed`, with the analysis in ``helper``'s thread while this one speaks.
+
+    espeak's C code runs without the GIL, so the text's tagging and the model's loading
+    take none of the speech's time; the rest is as :func:`speak_analysed` does it, the same
+    script and document byte for byte, and the same error where both would fail (the
+    analysis's, which :func:`speak_analysed` meets first). For a process that speaks one
+    short text at a time, such as an ``asa serve`` worker: a long text is spoken in two
+    processes by :func:`speak_analysed` (in a process without other threads) instead.
+
+    Parameters
+    ----------
+    text, settings, given, frames
+        As :func:`speak_analysed` (``settings`` given whole).
+    helper : concurrent.futures.Executor
+        Runs the analysis (one thread is enough); it must not use espeak meanwhile.
+
+    Returns
+    -------
+    script : Script
+    document : Document
+    """
+    segmented, synthesis = _started(text, settings)
+    with synthesis:
+        analysis = helper.submit(_analysed, segmented, settings.model, given)
+        try:
+            speech = synthesis.speech()
+        finally:
+            gesture_model, document = analysis.result()
+    return _scripted(speech, document, settings, gesture_model, frames=frames), document
+
+
+# The modules of the stages after speech (imported while espeak speaks, see speak_analysed).
+_LATER_STAGES = (
+    "numpy",
+    "asa.inducement",
+    "asa.lipsync",
+    "asa.motion",
+    "asa.script",
+    "huge.face",
+    "huge.sync",
+)
+
+
+def _started(text: str, settings: Settings):
+    """The text segmented, and its synthesis started (:func:`asa.speech.start_synthesis`)."""
     try:
         # Words counted by whitespace: at C speed, before the analysis, whose memory grows
         # with the text.
         n_words = len(text.split()) if isinstance(text, str) else 0
         _check_text_duration(n_words, rate=settings.rate, timing=settings.timing)
         segmented = segment(text)
-        synthesis = start_synthesis(segmented, **settings.synthesis())
+        return segmented, start_synthesis(segmented, **settings.synthesis())
     except Exception:
         # A model file that cannot be read is the first thing said, as it always was.
         load_gesture_model(settings.model)
         raise
-    with synthesis:
-        # While espeak speaks: the code of the later stages, the model, the rest of the
-        # analysis.
-        import numpy as np
 
-        from asa.inducement import text_inducements
-        from asa.lipsync import with_mouth
-        from asa.motion import KEEP_OFFSET, induce_rate, quickened, render_tracks
-        from asa.script import Script
-        from huge.face import with_face
-        from huge.sync import synchronize
 
-        gesture_model = load_gesture_model(settings.model)
-        document = analyze_segmented(segmented, given=given)
-        rng = np.random.default_rng(settings.seed)
-        if meanwhile is not None:
-            meanwhile()
-        speech = synthesis.speech()
+def _analysed(segmented, model, given: Iterable[str]):
+    # The work of speak_overlapped's helping thread: the model, then the analysis, in
+    # speak_analysed's order (the same first error).
+    gesture_model = load_gesture_model(model)
+    return gesture_model, analyze_segmented(segmented, given=given)
+
+
+def _scripted(speech: Speech, document, settings: Settings, gesture_model, *, frames: bool):
+    """The script of ``document`` spoken as ``speech``: gestures, face, tracks and meta."""
+    import numpy as np
+
+    from asa.inducement import text_inducements
+    from asa.lipsync import with_mouth
+    from asa.motion import KEEP_OFFSET, induce_rate, quickened, render_tracks
+    from asa.script import Script
+    from huge.face import with_face
+    from huge.sync import synchronize
+
+    rng = np.random.default_rng(settings.seed)
     check_duration(speech.duration, what=f"the {speech.backend} speech")
     inducements = text_inducements(document, speech)
     induced = gesture_model.induce(
@@ -187,8 +260,7 @@ def speak_analysed(
         "generator": f"asa {asa.__version__}",
         **settings.meta(backend=speech.backend, model_name=gesture_model.name),
     }
-    script = Script(speech=_shown(speech, document), timeline=timeline, tracks=tracks, meta=meta)
-    return script, document
+    return Script(speech=_shown(speech, document), timeline=timeline, tracks=tracks, meta=meta)
 
 
 def _frameless(settings: Settings, speech: Speech):

@@ -28,7 +28,7 @@ import threading
 import time
 from collections import deque
 from collections.abc import Callable, Iterable
-from concurrent.futures import Future
+from concurrent.futures import Future, ThreadPoolExecutor
 from multiprocessing import connection as mp_connection
 from typing import Any
 
@@ -74,6 +74,17 @@ def _start_worker(model: str | None, backend: str) -> None:
     # a 7 ms full collection) lives as long as the worker: the collector leaves it be.
     gc.collect()
     gc.freeze()
+
+
+_ANALYSER: ThreadPoolExecutor | None = None
+
+
+def _analyser() -> ThreadPoolExecutor:
+    # The thread that tags each sentence while espeak speaks it (asa.pipeline.speak_overlapped).
+    global _ANALYSER
+    if _ANALYSER is None:
+        _ANALYSER = ThreadPoolExecutor(1, thread_name_prefix="asa-analysis")
+    return _ANALYSER
 
 
 def _r(value: float, decimals: int = 4) -> float:
@@ -137,13 +148,13 @@ def sentence_job(
         little-endian mono samples, or None) and ``lemmas`` (:func:`asa.serve.given.lemmas_of`
         the sentence: what it leaves given).
     """
-    from asa.pipeline import speak_analysed
+    from asa.pipeline import speak_overlapped
     from asa.serve.given import lemmas_of, remembered, text_lemmas
 
     memory = tuple(given)
     for earlier in before:
         memory = remembered(memory, text_lemmas(earlier))
-    script, document = speak_analysed(text, settings, given=memory)
+    script, document = speak_overlapped(text, settings, given=memory, helper=_analyser())
     speech, tracks = script.speech, script.tracks
     audio = speech.audio
     channels, channels_json = _rounded_channels(tracks.channels)

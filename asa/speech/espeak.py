@@ -422,6 +422,7 @@ class _Engine:
             self._to_phonemes.restype = ctypes.c_char_p
         self._phoneme_counts: dict[tuple[str, str], int] = {}
         self.voice = ""  # the name given to espeak_SetVoiceByName by select()
+        self._selected: tuple[str, int, int] | None = None  # what select() set last
         # Noise generators, reseeded before every synthesis (see synth). espeak-ng 1.52's
         # breath noise (f2, whisper... variants) uses its own generator, which
         # espeak_Initialize seeds from the clock; Klatt voices, and breath before 1.52, use
@@ -517,6 +518,13 @@ class _Engine:
 
     def select(self, *, voice: str, rate: int, pitch: int) -> None:
         base, _, variant = voice.partition("+")
+        if self._selected == (voice, rate, pitch) and self.steady and not variant:
+            # The library holds them still, and the steady plain voices carry nothing over
+            # from one text to the next (see _may_fork): loading the voice again would
+            # cost 0.1-0.2 ms a sentence. Other voices are loaded anew, which resets the
+            # filter and echo state their variants keep.
+            return
+        self._selected = None
         key = base.lower()
         chosen = None
         for v in self.voices:
@@ -553,6 +561,7 @@ class _Engine:
         self.lib.espeak_SetParameter(_PARAM_RATE, rate, 0)
         self.lib.espeak_SetParameter(_PARAM_PITCH, pitch, 0)
         self.voice = name
+        self._selected = (voice, rate, pitch)
 
     def phoneme_count(self, word: str) -> int:
         """How many phonemes the selected voice gives ``word`` spoken on its own."""
