@@ -277,6 +277,8 @@ def create_app(config: ServerConfig | None = None, *, pool: WorkerPool | None = 
                 backend=config.backend,
             )
             await asyncio.to_thread(pool.start)
+            # This loop reads the results itself: no hand-off from a reader thread.
+            pool.serve_on(asyncio.get_running_loop())
         app.state.pool = pool
         from asa.serve.stream import sentence_chunks
 

@@ -314,6 +314,56 @@ class _Worker:
         self.connection.close()
 
 
+class _Frames:
+    """The messages coming down one worker's pipe, read without ever blocking.
+
+    The worker writes each message as :meth:`multiprocessing.connection.Connection.send_bytes`
+    does: a 4-byte big-endian signed length (-1, then an 8-byte length, for a message of 2 GiB
+    or more), then the bytes. What has come of a message not yet whole waits in ``pending``.
+    """
+
+    def __init__(self, connection) -> None:
+        # A socket of its own (a duplicate of the pipe's descriptor) for MSG_DONTWAIT reads:
+        # the pipe itself stays blocking for the pool's writes.
+        self.sock = socket.socket(fileno=os.dup(connection.fileno()))
+        self.pending = bytearray()
+
+    def read(self) -> tuple[list[bytes], bool]:
+        """The messages made whole by what can be read now, and whether the pipe has ended."""
+        ended = False
+        while True:
+            try:
+                chunk = self.sock.recv(_PIPE_BYTES, socket.MSG_DONTWAIT)
+            except (BlockingIOError, InterruptedError):
+                break
+            except OSError:
+                ended = True
+                break
+            if not chunk:
+                ended = True
+                break
+            self.pending += chunk
+        return self._messages(), ended
+
+    def _messages(self) -> list[bytes]:
+        pending, at, messages = self.pending, 0, []
+        while len(pending) - at >= 4:
+            size, head = int.from_bytes(pending[at : at + 4], "big", signed=True), 4
+            if size == -1:
+                if len(pending) - at < 12:
+                    break
+                size, head = int.from_bytes(pending[at + 4 : at + 12], "big"), 12
+            if len(pending) - at - head < size:
+                break
+            messages.append(bytes(pending[at + head : at + head + size]))
+            at += head + size
+        del pending[:at]
+        return messages
+
+    def close(self) -> None:
+        self.sock.close()
+
+
 def _widen(connection) -> None:
     # A sentence's result (its PCM, about 300 KB) then passes in one write, not in pieces
     # each waiting for the other process to be scheduled and read.
@@ -325,8 +375,13 @@ def _widen(connection) -> None:
         pass  # the system's default buffers
 
 
+_CONNECTION = None  # in a worker: its end of the pipe
+
+
 def _serve(connection, model: str | None, backend: str) -> None:
     """A worker's life: warm up, then run the jobs its pipe brings, one at a time."""
+    global _CONNECTION
+    _CONNECTION = connection
     _start_worker(model, backend)
     connection.send_bytes(b"ready")
     while True:
@@ -352,9 +407,10 @@ class WorkerPool:
     """N worker processes behind a bounded queue of jobs.
 
     Each worker has its own pipe: a job is written straight to an idle worker's pipe by the
-    thread that submits it, and one reader thread of the pool receives every result (and
-    notices a worker that died, which it replaces) and hands the worker its next queued
-    job. A :class:`concurrent.futures.ProcessPoolExecutor` passes every job and result
+    thread that submits it, and one reader of the pool receives every result (and notices
+    a worker that died, which it replaces) and hands the worker its next queued job: a
+    thread of the pool's, or, once :meth:`serve_on` is called, the server's event loop
+    itself. A :class:`concurrent.futures.ProcessPoolExecutor` passes every job and result
     through a management thread and a queue feeder thread besides.
 
     Parameters
@@ -385,6 +441,9 @@ class WorkerPool:
         self._wake_reader, self._wake_writer = self._context.Pipe(duplex=False)
         self._closed = False
         self._reader: threading.Thread | None = None
+        # Once serve_on(loop): the loop that reads the pipes, and each watched pipe's reader.
+        self._loop: asyncio.AbstractEventLoop | None = None
+        self._watched: dict[_Worker, _Frames] = {}
 
     def start(self) -> None:
         """Start every worker and wait until each has warmed up (seconds, once)."""
@@ -402,6 +461,31 @@ class WorkerPool:
             while not worker.ready.wait(0.1):
                 if not worker.process.is_alive():
                     break  # the reader replaces it; its replacement warms up in turn
+
+    def serve_on(self, loop: asyncio.AbstractEventLoop) -> None:
+        """Read the workers' results in ``loop`` from now on (call it there, once started).
+
+        The loop then watches every pipe itself (``add_reader``), so a result reaches the
+        request awaiting it in the thread that reads it, without a hand-off from the pool's
+        reader thread, which ends (that hand-off, a wake-up of the loop from another thread,
+        took 0.2 ms a result, and some milliseconds at the 99th percentile). Partial messages
+        wait for their rest without blocking the loop. The pool is the loop's from then on:
+        :meth:`close` it before the loop ends.
+        """
+        with self._lock:
+            if self._closed or self._loop is not None:
+                return
+            self._loop = loop
+        if self._reader is not None:
+            try:
+                self._wake_writer.send_bytes(b"")  # the reader thread sees the loop and ends
+            except OSError:
+                pass
+            self._reader.join()
+        with self._lock:
+            pool = list(self._pool)
+        for worker in pool:
+            self._watch(worker)
 
     @property
     def pending(self) -> int:
@@ -525,10 +609,11 @@ class WorkerPool:
                 time.sleep(0.1)
 
     def _read_once(self) -> bool:
-        # Wait for results, ended workers or the wake-up of close(); False once closed.
+        # Wait for results, ended workers or the wake-up of close() or serve_on(); False
+        # once closed or once the loop reads.
         while True:
             with self._lock:
-                if self._closed:
+                if self._closed or self._loop is not None:
                     return False
                 ends = {w.connection: w for w in self._pool}
                 ends.update({w.process.sentinel: w for w in self._pool})
@@ -550,23 +635,30 @@ class WorkerPool:
                     except (EOFError, OSError):
                         self._replace(worker)
                         continue
-                    with self._lock:
-                        if data == b"ready":
-                            worker.ready.set()
-                        else:
-                            try:
-                                ok, value = pickle.loads(data)
-                            except Exception as error:  # e.g. an exception type not rebuilt
-                                ok, value = False, AsaError(f"a speech worker's reply: {error!r}")
-                            self._finish(worker, ok, value)
-                        self._dispatch()
+                    self._received(worker, data)
                 elif not worker.connection.poll():
                     self._replace(worker)  # ended, with nothing left to read
 
-    def _replace(self, worker: _Worker) -> None:
+    def _received(self, worker: _Worker, data: bytes) -> None:
+        # One message of a worker: it is warm, or here is its job's result.
+        with self._lock:
+            if worker not in self._pool:
+                return
+            if data == b"ready":
+                worker.ready.set()
+            else:
+                try:
+                    ok, value = pickle.loads(data)
+                except Exception as error:  # e.g. an exception type not rebuilt
+                    ok, value = False, AsaError(f"a speech worker's reply: {error!r}")
+                self._finish(worker, ok, value)
+            self._dispatch()
+
+    def _dropped(self, worker: _Worker) -> bool:
+        # Take an ended worker out of the pool (its job fails); whether it was in it.
         with self._lock:
             if self._closed or worker not in self._pool:
-                return
+                return False
             self._pool.remove(worker)
             if worker.job is not None:
                 self._finish(
@@ -574,14 +666,102 @@ class WorkerPool:
                     False,
                     WorkerDied("a speech worker stopped during the job; it was restarted, retry"),
                 )
-        worker.process.join(1)
-        worker.connection.close()
-        fresh = _Worker(self._context, self._model, self._backend)  # outside the lock: slow
+            return True
+
+    def _replace(self, worker: _Worker) -> None:
+        if self._dropped(worker):
+            self._respawn(worker)
+
+    def _respawn(self, dead: _Worker) -> None:
+        # Outside the lock and, once a loop reads, outside the loop: slow (a new process).
+        dead.process.join(1)
+        dead.connection.close()
+        fresh = _Worker(self._context, self._model, self._backend)
         with self._lock:
-            if self._closed:
-                fresh.stop()
+            closed = self._closed
+            if not closed:
+                self._pool.append(fresh)
+            loop = self._loop
+        if closed:
+            fresh.stop()
+        elif loop is not None:
+            try:
+                loop.call_soon_threadsafe(self._watch, fresh)
+            except RuntimeError:
+                pass  # the loop has ended (close() stops the worker)
+
+    # ---- the event loop's reading (serve_on)
+    def _watch(self, worker: _Worker) -> None:
+        with self._lock:
+            if self._closed or worker not in self._pool or worker in self._watched:
                 return
-            self._pool.append(fresh)
+            frames = self._watched[worker] = _Frames(worker.connection)
+        self._loop.add_reader(frames.sock.fileno(), self._on_pipe, worker)
+        self._loop.add_reader(worker.process.sentinel, self._on_end, worker)
+
+    def _on_pipe(self, worker: _Worker) -> None:
+        frames = self._watched.get(worker)
+        if frames is None:
+            return
+        try:
+            messages, ended = frames.read()
+            for data in messages:
+                self._received(worker, data)
+        except Exception:  # a fault here must not leave the loop watching a broken pipe
+            _LOG.exception("reading a speech worker's pipe failed; the worker is restarted")
+            ended = True
+        if ended:
+            self._lost(worker)
+
+    def _on_end(self, worker: _Worker) -> None:
+        self._on_pipe(worker)  # what it wrote before it ended comes first
+        if worker in self._watched:
+            self._lost(worker)
+
+    def _unwatch(self, worker: _Worker) -> None:
+        frames = self._watched.pop(worker, None)
+        if frames is None:
+            return
+        if not self._loop.is_closed():
+            self._loop.remove_reader(frames.sock.fileno())
+            self._loop.remove_reader(worker.process.sentinel)
+        frames.close()
+
+    def _lost(self, worker: _Worker) -> None:
+        self._unwatch(worker)
+        if self._dropped(worker):
+            self._loop.run_in_executor(None, self._respawn, worker)
+
+    def _unwatch_all(self) -> None:
+        for worker in list(self._watched):
+            self._unwatch(worker)
+
+    def _stop_watching(self) -> None:
+        # Called by close(), in whichever thread: the loop's readers are removed in the loop.
+        loop = self._loop
+        if loop is None:
+            return
+        try:
+            running = asyncio.get_running_loop()
+        except RuntimeError:
+            running = None
+        if running is loop or loop.is_closed() or not loop.is_running():
+            self._unwatch_all()
+            return
+        done = threading.Event()
+
+        def unwatch() -> None:
+            try:
+                self._unwatch_all()
+            finally:
+                done.set()
+
+        try:
+            loop.call_soon_threadsafe(unwatch)
+        except RuntimeError:  # closed meanwhile
+            self._unwatch_all()
+            return
+        done.wait(5)
 
     def close(self) -> None:
         """Stop the workers: queued jobs are dropped, running ones finish first."""
@@ -594,6 +774,7 @@ class WorkerPool:
                 self._pending -= 1
             self._queue.clear()
             pool, self._pool = self._pool, []
+        self._stop_watching()
         try:
             self._wake_writer.send_bytes(b"")
         except OSError:
