@@ -42,6 +42,7 @@ import json
 import logging
 from collections import deque
 from dataclasses import dataclass
+from json.encoder import encode_basestring
 from typing import Any
 
 import numpy as np
@@ -52,7 +53,7 @@ from asa.serve.config import PACES, ServerConfig, is_loopback
 from asa.serve.given import remembered, text_lemmas
 from asa.serve.livelink import LiveLinkSender, parse_target
 from asa.serve.options import SPEAK_FIELDS, speak_options
-from asa.serve.workers import Busy, WorkerDied, WorkerPool, sentence_job
+from asa.serve.workers import Busy, WorkerDied, WorkerPool, _json_numbers, sentence_job
 from asa.settings import Settings
 from huge.errors import HugeError
 
@@ -157,6 +158,68 @@ def sentence_message(result: dict[str, Any], *, start: float, **fields: Any) -> 
         "duration": _r(duration),
         "backend": result["backend"],
         "text": result["text"],
+    }
+    lists = _timed_lists(result["words"], result["phonemes"], result["gestures"], start)
+    tracks = _dumps({"fps": result["fps"], "start": _r(start), "n_frames": result["n_frames"]})
+    return (
+        f'{_dumps(head)[:-1]},{lists},"tracks":{tracks[:-1]},"channels":{result["channels_json"]}}},'
+        f'"audio":{_dumps(audio)}}}'
+    )
+
+
+def _timed_lists(words, phonemes, gestures, start: float) -> str:
+    """``"words":[...],"phonemes":[...],"gestures":[...]`` of a sentence message, as
+    ``json.dumps`` writes them with their times moved to ``start`` and rounded (``_r``).
+
+    The times (a hundred or more a sentence) are rounded and written in one vectorised
+    pass (:func:`asa.serve.workers._json_numbers`, exactly ``repr(_r(start + t))``), the
+    strings by json's own escaping: the same text as :func:`_timed_lists_dumped`, in a
+    third of its time.
+    """
+    times = [t for _, _, _, s, e in words for t in (s, e)]
+    times += [t for _, s, e, _, _ in phonemes for t in (s, e)]
+    times += [t for _, _, _, s, e, peak in gestures for t in (s, e, peak)]
+    values = start + np.asarray(times, dtype=float)
+    if not np.isfinite(values).all():
+        return _timed_lists_dumped(words, phonemes, gestures, start)  # json's own error
+    texts = _json_numbers(values)[0].astype(str).tolist() if times else []
+    quoted = encode_basestring
+    parts = []
+    at = 0
+    for text, a, b, _, _ in words:
+        parts.append(
+            f'{{"text":{quoted(text)},"char_start":{int(a)},"char_end":{int(b)},'
+            f'"start":{texts[at]},"end":{texts[at + 1]}}}'
+        )
+        at += 2
+    shown_words = ",".join(parts)
+    parts = []
+    for symbol, _, _, word, stress in phonemes:
+        parts.append(
+            f'{{"symbol":{quoted(symbol)},"start":{texts[at]},"end":{texts[at + 1]},'
+            f'"word":{_json_int(word)},"stress":{_json_int(stress)}}}'
+        )
+        at += 2
+    shown_phonemes = ",".join(parts)
+    parts = []
+    for kind, direction, amplitude, _, _, _ in gestures:
+        parts.append(
+            f'{{"type":{quoted(kind)},"direction":{quoted(direction)},'
+            f'"amplitude":{float(amplitude)!r},"start":{texts[at]},"end":{texts[at + 1]},'
+            f'"peak":{texts[at + 2]}}}'
+        )
+        at += 3
+    shown_gestures = ",".join(parts)
+    return f'"words":[{shown_words}],"phonemes":[{shown_phonemes}],"gestures":[{shown_gestures}]'
+
+
+def _json_int(value: int | None) -> str:
+    return "null" if value is None else str(int(value))
+
+
+def _timed_lists_dumped(words, phonemes, gestures, start: float) -> str:
+    """What :func:`_timed_lists` writes, by ``json.dumps`` of the message's objects."""
+    lists = {
         "words": [
             {
                 "text": text,
@@ -165,11 +228,11 @@ def sentence_message(result: dict[str, Any], *, start: float, **fields: Any) -> 
                 "start": _r(start + s),
                 "end": _r(start + e),
             }
-            for text, a, b, s, e in result["words"]
+            for text, a, b, s, e in words
         ],
         "phonemes": [
             {"symbol": p, "start": _r(start + s), "end": _r(start + e), "word": w, "stress": st}
-            for p, s, e, w, st in result["phonemes"]
+            for p, s, e, w, st in phonemes
         ],
         "gestures": [
             {
@@ -180,14 +243,10 @@ def sentence_message(result: dict[str, Any], *, start: float, **fields: Any) -> 
                 "end": _r(start + e),
                 "peak": _r(start + peak),
             }
-            for kind, direction, amplitude, s, e, peak in result["gestures"]
+            for kind, direction, amplitude, s, e, peak in gestures
         ],
     }
-    tracks = _dumps({"fps": result["fps"], "start": _r(start), "n_frames": result["n_frames"]})
-    return (
-        f'{_dumps(head)[:-1]},"tracks":{tracks[:-1]},"channels":{result["channels_json"]}}},'
-        f'"audio":{_dumps(audio)}}}'
-    )
+    return _dumps(lists)[1:-1]
 
 
 class _ClientError(Exception):

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import time
 
+import numpy as np
 import pytest
 
 from asa.serve.stream import sentence_chunks
@@ -541,3 +542,40 @@ def test_a_worker_writes_the_message_the_stream_would():
     assert told["written"] == (2.50001, fields)
     assert told["words"] is None and told["channels"] is None
     assert told["pcm"] == plain["pcm"] and told["lemmas"] == plain["lemmas"]
+
+
+def test_the_timed_lists_are_what_json_dumps_writes_of_them():
+    # Written fast (vectorised rounding, json's own string escaping): the same text as
+    # json.dumps of the message's objects, for times at rounding ties, negative zero,
+    # large values, missing words and stresses, and strings json must escape.
+    from asa.serve.stream import _timed_lists, _timed_lists_dumped
+
+    rng = np.random.default_rng(20)
+    ties = [0.00005, 0.00015, 1.23445, 2.50005, -0.0, 1e-9, 0.1 + 0.2, 12345.678915]
+    for trial in range(200):
+        n = int(rng.integers(0, 30))
+        times = np.concatenate([rng.uniform(0, 30, 3 * n), rng.choice(ties, 3 * n)])
+        times = rng.permutation(times)[: 3 * n].reshape(n, 3) if n else np.zeros((0, 3))
+        names = ["a", 'say "hi"', "ünï", "tab\there", "back\\slash", "\u2028", "e\u0301"]
+        words = [
+            (names[k % len(names)], k, k + 3, float(s), float(e))
+            for k, (s, e, _) in enumerate(times)
+        ]
+        phonemes = [
+            (names[(k + 1) % len(names)], float(s), float(e), None if k % 4 else k, k % 3 or None)
+            for k, (s, e, _) in enumerate(times)
+        ]
+        gestures = [
+            ("nod", "up-down", round(float(s) / 7, 3) + 0.0, float(s), float(e), float(p))
+            for s, e, p in times[: n // 3]
+        ]
+        start = float(rng.choice([0.0, 1.00005, 61.23449999, 1234.5]))
+        fast = _timed_lists(words, phonemes, gestures, start)
+        assert fast == _timed_lists_dumped(words, phonemes, gestures, start), trial
+
+
+def test_a_time_that_is_not_finite_is_refused_as_json_refuses_it():
+    from asa.serve.stream import _timed_lists
+
+    with pytest.raises(ValueError, match="JSON"):
+        _timed_lists([("a", 0, 1, 0.0, float("nan"))], [], [], 0.0)
