@@ -2,6 +2,7 @@
 
 Run: .venv/bin/python benchmarks/bench_serve.py [--requests 200] [--clients 50]
      [--utterances 20] [--workers 2] [--leak-utterances 10000] [--leak-check 1000]
+     [--compare OTHER_PYTHON]
 
 The server is the command a user types (``python -m asa serve``), in its own process, with
 its worker processes. Three measurements, each printed:
@@ -14,7 +15,10 @@ its worker processes. Three measurements, each printed:
    that time; the ratio to ``speak()`` shows what the server itself adds. Times are
    stamped when a message arrives, before the client parses it. The p99 of the in-process
    synthesis over its median is printed too: the machine's own noise, which a server's
-   p99 ratio cannot be expected to beat.
+   p99 ratio cannot be expected to beat. ``--compare PYTHON`` starts a second server with
+   that interpreter (another checkout's) for this part, and alternates the sends between
+   the two, each against its own in-process timings: two runs one after the other on a
+   shared machine may see different loads, alternated sends see the same.
 2. ``--clients`` concurrent WebSocket clients x ``--utterances`` utterances each, with
    ``--workers`` workers: sentences per second, p50/p99 latency (send -> audio received),
    errors.
@@ -36,6 +40,7 @@ import socket
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 import urllib.request
 from pathlib import Path
@@ -103,36 +108,66 @@ async def _utterance(ws, text: str) -> tuple[float, float, int, int]:
             return first_json, first_audio, sentences, errors
 
 
-async def _latency(url: str, requests: int) -> dict[str, list[float]]:
+async def _latency(urls: dict[str, str], requests: int) -> dict[str, dict[str, list[float]]]:
     """Server latencies, each send right after one in-process speak() and synthesize() of
-    the same sentence, so that both see the same load of a shared machine."""
+    the same sentence, so that both see the same load of a shared machine. With several
+    servers, their sends alternate (in turn first), so that all see the same minutes."""
     from websockets.asyncio.client import connect
 
     from asa.pipeline import speak
     from asa.speech import synthesize
 
-    times: dict[str, list[float]] = {"json": [], "audio": [], "speak": [], "synthesis": []}
+    times = {name: {"json": [], "audio": [], "speak": [], "synthesis": []} for name in urls}
     speak(SENTENCE, backend="espeak")
-    async with connect(url, max_size=2**24) as ws:
-        await ws.recv()  # ready
+    sockets = {name: await connect(url, max_size=2**24) for name, url in urls.items()}
+    try:
+        for ws in sockets.values():
+            await ws.recv()  # ready
+        names = list(urls)
         for i in range(requests + 10):
-            started = time.perf_counter()
-            speak(SENTENCE, backend="espeak", seed=i)
-            speak_time = time.perf_counter() - started
-            started = time.perf_counter()
-            synthesize(SENTENCE, backend="espeak")
-            synthesis_time = time.perf_counter() - started
-            await ws.send(json.dumps({"type": "speak", "text": SENTENCE}))
-            first_json, first_audio, _, errors = await _utterance(ws, SENTENCE)
-            if errors:
-                raise SystemExit("the server answered an error during the latency run")
-            await asyncio.sleep(0.01)  # the worker is idle again before the next send
-            if i >= 10:  # the first ten warm the connection up
-                for name, value in zip(
-                    times, (first_json, first_audio, speak_time, synthesis_time), strict=True
-                ):
-                    times[name].append(value)
+            for name in names if i % 2 == 0 else names[::-1]:
+                started = time.perf_counter()
+                speak(SENTENCE, backend="espeak", seed=i)
+                speak_time = time.perf_counter() - started
+                started = time.perf_counter()
+                synthesize(SENTENCE, backend="espeak")
+                synthesis_time = time.perf_counter() - started
+                ws = sockets[name]
+                await ws.send(json.dumps({"type": "speak", "text": SENTENCE}))
+                first_json, first_audio, _, errors = await _utterance(ws, SENTENCE)
+                if errors:
+                    raise SystemExit("the server answered an error during the latency run")
+                await asyncio.sleep(0.01)  # the worker is idle again before the next send
+                if i >= 10:  # the first ten warm the connection up
+                    values = (first_json, first_audio, speak_time, synthesis_time)
+                    for kind, value in zip(times[name], values, strict=True):
+                        times[name][kind].append(value)
+    finally:
+        for ws in sockets.values():
+            await ws.close()
     return times
+
+
+def _print_latency(name: str, times: dict[str, list[float]]) -> None:
+    speak_time = statistics.median(times["speak"])
+    synth_time = statistics.median(times["synthesis"])
+    print(
+        f"   {name}speak() in this process: median {_ms(speak_time)}, p99 "
+        f"{_ms(_percentile(times['speak'], 99))} (synthesis alone: median {_ms(synth_time)})"
+    )
+    for kind, values in (("first JSON", times["json"]), ("its audio", times["audio"])):
+        median, p99 = statistics.median(values), _percentile(values, 99)
+        print(
+            f"   {name}to {kind:10s}: median {_ms(median)} = {median / speak_time:.2f}x speak, "
+            f"p99 {_ms(p99)} = {p99 / speak_time:.2f}x speak "
+            f"({median / synth_time:.2f}x / {p99 / synth_time:.2f}x synthesis)"
+        )
+    synth_p99 = _percentile(times["synthesis"], 99)
+    print(
+        f"   {name}synthesis alone in this process: p99 {_ms(synth_p99)} = "
+        f"{synth_p99 / synth_time:.2f}x its median (the machine's own noise: a p99 of the "
+        "server below that ratio cannot be asked for)"
+    )
 
 
 async def _clients(url: str, clients: int, each: int, on_progress=None) -> dict:
@@ -161,6 +196,27 @@ async def _clients(url: str, clients: int, each: int, on_progress=None) -> dict:
     return totals
 
 
+def _serve(python: str, port: int, workers: int, queue: int) -> subprocess.Popen:
+    # In a neutral folder: `python -m asa` imports the asa that interpreter has installed.
+    return subprocess.Popen(
+        [python, "-m", "asa", "serve", "--port", str(port), "--backend", "espeak",
+         "--workers", str(workers), "--queue", str(queue), "--log-level", "warning"],
+        cwd=tempfile.gettempdir(),
+    )  # fmt: skip
+
+
+def _wait_for(server: subprocess.Popen, port: int) -> None:
+    deadline = time.monotonic() + 120
+    while True:
+        try:
+            urllib.request.urlopen(f"http://127.0.0.1:{port}/health", timeout=5).close()
+            return
+        except OSError:
+            if server.poll() is not None or time.monotonic() > deadline:
+                raise SystemExit("asa serve did not start") from None
+            time.sleep(0.2)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--requests", type=int, default=200, help="latency sends (default 200)")
@@ -169,52 +225,44 @@ def main() -> None:
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--leak-utterances", type=int, default=10_000, help="0 skips the check")
     parser.add_argument("--leak-check", type=int, default=1_000)
+    parser.add_argument(
+        "--compare",
+        metavar="PYTHON",
+        help="another checkout's interpreter: its server's latency is measured too, its sends "
+        "alternated with this one's (e.g. /work/main/.venv/bin/python)",
+    )
     options = parser.parse_args()
     assert len(SENTENCE.split()) == 20
 
     print(f"load average before: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     port = _free_port()
     queue = max(64, 2 * options.clients)
-    server = subprocess.Popen(
-        [sys.executable, "-m", "asa", "serve", "--port", str(port), "--backend", "espeak",
-         "--workers", str(options.workers), "--queue", str(queue), "--log-level", "warning"],
-    )  # fmt: skip
+    server = _serve(sys.executable, port, options.workers, queue)
+    other = other_url = None
+    if options.compare:
+        other_port = _free_port()
+        other = _serve(options.compare, other_port, options.workers, queue)
+        other_url = f"ws://127.0.0.1:{other_port}/stream"
     try:
-        deadline = time.monotonic() + 120
-        while True:
-            try:
-                urllib.request.urlopen(f"http://127.0.0.1:{port}/health", timeout=5).close()
-                break
-            except OSError:
-                if server.poll() is not None or time.monotonic() > deadline:
-                    raise SystemExit("asa serve did not start") from None
-                time.sleep(0.2)
+        _wait_for(server, port)
+        if other is not None:
+            _wait_for(other, other_port)
         url = f"ws://127.0.0.1:{port}/stream"
 
-        times = asyncio.run(_latency(url, options.requests))
-        speak_time = statistics.median(times["speak"])
-        synth_time = statistics.median(times["synthesis"])
+        urls = {"": url}
+        if other is not None:
+            urls = {"this:  ": url, "other: ": other_url}
+        latencies = asyncio.run(_latency(urls, options.requests))
         print(
             f"\n1. latency, one client, a 20-word sentence, {options.requests} sends (warm server)"
+            + (f"; sends alternated with --compare {options.compare}" if other else "")
         )
-        print(
-            f"   speak() in this process: median {_ms(speak_time)}, p99 "
-            f"{_ms(_percentile(times['speak'], 99))} (synthesis alone: median {_ms(synth_time)})"
-        )
-        for name, values in (("first JSON", times["json"]), ("its audio", times["audio"])):
-            median, p99 = statistics.median(values), _percentile(values, 99)
-            print(
-                f"   to {name:10s}: median {_ms(median)} = {median / speak_time:.2f}x speak, "
-                f"p99 {_ms(p99)} = {p99 / speak_time:.2f}x speak "
-                f"({median / synth_time:.2f}x / {p99 / synth_time:.2f}x synthesis)"
-            )
-        synth_p99 = _percentile(times["synthesis"], 99)
-        print(
-            f"   synthesis alone in this process: p99 {_ms(synth_p99)} = "
-            f"{synth_p99 / synth_time:.2f}x its median (the machine's own noise: a p99 of the "
-            "server below that ratio cannot be asked for)"
-        )
+        for name, times in latencies.items():
+            _print_latency(name, times)
         print("   expected (issue 20): median <= 1.3x, p99 <= 2x synthesis")
+        if other is not None:  # the rest measures this checkout's server alone
+            other.terminate()
+            other.wait(timeout=30)
 
         result = asyncio.run(_clients(url, options.clients, options.utterances))
         lat = result["latencies"]
@@ -254,8 +302,10 @@ def main() -> None:
                 + " MiB (expected: within 10%)"
             )
     finally:
-        server.terminate()
-        server.wait(timeout=30)
+        for process in (server, other):
+            if process is not None:
+                process.terminate()
+                process.wait(timeout=30)
     print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
 
 
