@@ -328,9 +328,10 @@ class _Frames:
         self.sock = socket.socket(fileno=os.dup(connection.fileno()))
         self.pending = bytearray()
 
-    def read(self) -> tuple[list[bytes], bool]:
-        """The messages made whole by what can be read now, and whether the pipe has ended."""
-        ended = False
+    def read(self) -> tuple[list[memoryview], bool]:
+        """The messages made whole by what can be read now (views of the bytes read), and
+        whether the pipe has ended."""
+        ended, messages = False, []
         while True:
             try:
                 chunk = self.sock.recv(_PIPE_BYTES, socket.MSG_DONTWAIT)
@@ -342,22 +343,28 @@ class _Frames:
             if not chunk:
                 ended = True
                 break
-            self.pending += chunk
-        return self._messages(), ended
+            if self.pending:  # the rest of a message begun before
+                self.pending += chunk
+                chunk = self.pending
+            messages += self._messages(chunk)
+        return messages, ended
 
-    def _messages(self) -> list[bytes]:
-        pending, at, messages = self.pending, 0, []
-        while len(pending) - at >= 4:
-            size, head = int.from_bytes(pending[at : at + 4], "big", signed=True), 4
+    def _messages(self, data: bytes | bytearray) -> list[memoryview]:
+        # The whole messages at the start of data, as views (a result's 300 KB are not
+        # copied again); what is left of a message begun waits in pending, a copy.
+        view, at, messages = memoryview(data), 0, []
+        while len(view) - at >= 4:
+            size, head = int.from_bytes(view[at : at + 4], "big", signed=True), 4
             if size == -1:
-                if len(pending) - at < 12:
+                if len(view) - at < 12:
                     break
-                size, head = int.from_bytes(pending[at + 4 : at + 12], "big"), 12
-            if len(pending) - at - head < size:
+                size, head = int.from_bytes(view[at + 4 : at + 12], "big"), 12
+            if len(view) - at - head < size:
                 break
-            messages.append(bytes(pending[at + head : at + head + size]))
+            messages.append(view[at + head : at + head + size])
             at += head + size
-        del pending[:at]
+        # A new buffer, not a resized one: the views handed out keep the old one.
+        self.pending = bytearray(view[at:])
         return messages
 
     def close(self) -> None:
@@ -639,7 +646,7 @@ class WorkerPool:
                 elif not worker.connection.poll():
                     self._replace(worker)  # ended, with nothing left to read
 
-    def _received(self, worker: _Worker, data: bytes) -> None:
+    def _received(self, worker: _Worker, data: bytes | memoryview) -> None:
         # One message of a worker: it is warm, or here is its job's result.
         with self._lock:
             if worker not in self._pool:
