@@ -149,6 +149,7 @@ def speak_overlapped(
     helper: Executor,
     given: Iterable[str] = (),
     frames: bool = True,
+    on_speech: Callable[[Speech], object] | None = None,
 ) -> tuple[Script, Document]:
     """:func:`speak_analysed`, with the analysis in ``helper``'s thread while this one speaks.
 
@@ -165,6 +166,9 @@ def speak_overlapped(
         As :func:`speak_analysed` (``settings`` given whole).
     helper : concurrent.futures.Executor
         Runs the analysis (one thread is enough); it must not use espeak meanwhile.
+    on_speech : callable or None
+        Called with the speech as soon as it is there, before the stages that follow it
+        (an ``asa serve`` worker sends the audio on meanwhile).
 
     Returns
     -------
@@ -178,6 +182,8 @@ def speak_overlapped(
             speech = synthesis.speech()
         finally:
             gesture_model, document = analysis.result()
+    if on_speech is not None:
+        on_speech(speech)
     return _scripted(speech, document, settings, gesture_model, frames=frames), document
 
 

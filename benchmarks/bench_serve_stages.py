@@ -172,7 +172,10 @@ def main() -> None:
     argv = ["serve", "--port", str(port), "--backend", "espeak", "--log-level", "warning"]
     env = {**os.environ, "PYTHONPATH": here}
     print(f"load average before: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
-    server = subprocess.Popen([options.python, "-c", code, str(log), *argv], env=env)
+    # In a neutral folder: the interpreter imports the asa it has installed, not this one.
+    server = subprocess.Popen(
+        [options.python, "-c", code, str(log), *argv], env=env, cwd=tempfile.gettempdir()
+    )
     try:
         deadline = time.monotonic() + 120
         while True:

@@ -146,7 +146,9 @@ def sentence_job(
         ``channels_json`` (the JSON object of
         those lists, as ``json.dumps`` writes it with no spaces), ``pcm`` (16-bit
         little-endian mono samples, or None) and ``lemmas`` (:func:`asa.serve.given.lemmas_of`
-        the sentence: what it leaves given).
+        the sentence: what it leaves given). In a worker the PCM is sent to the pool as
+        soon as espeak has spoken, ahead of the rest (:func:`_send_ahead`), and the pool
+        puts it back in the result.
     """
     from asa.pipeline import speak_overlapped
     from asa.serve.given import lemmas_of, remembered, text_lemmas
@@ -154,10 +156,28 @@ def sentence_job(
     memory = tuple(given)
     for earlier in before:
         memory = remembered(memory, text_lemmas(earlier))
-    script, document = speak_overlapped(text, settings, given=memory, helper=_analyser())
+    ahead: dict[str, bytes] = {}
+
+    def send_audio(speech) -> None:
+        # The audio (most of the result's bytes) goes to the pool while the gestures,
+        # tracks and message are made: the result that follows is a fifth of its size.
+        if speech.audio is not None:
+            ahead["pcm"] = _pcm(speech.audio)
+            _send_ahead("pcm", ahead["pcm"])
+
+    script, document = speak_overlapped(
+        text,
+        settings,
+        given=memory,
+        helper=_analyser(),
+        on_speech=send_audio if _CONNECTION is not None else None,
+    )
     speech, tracks = script.speech, script.tracks
     audio = speech.audio
     channels, channels_json = _rounded_channels(tracks.channels)
+    pcm = ahead.get("pcm")
+    if pcm is None and audio is not None:
+        pcm = _pcm(audio)
     result = {
         "duration": float(speech.duration),
         "sample_rate": speech.sample_rate if audio is not None else None,
@@ -173,7 +193,7 @@ def sentence_job(
         "n_frames": tracks.n_frames,
         "channels": channels if frames else None,
         "channels_json": channels_json,
-        "pcm": audio.astype("<i2").tobytes() if audio is not None else None,
+        "pcm": pcm,
         "lemmas": lemmas_of(document),
     }
     if written is not None:
@@ -183,7 +203,23 @@ def sentence_job(
         result["message"] = sentence_message(result, start=start, **fields)
         result["written"] = written
         result["words"] = result["phonemes"] = result["gestures"] = None
+    if ahead:
+        result["pcm"] = None  # sent ahead: the pool puts it back in (WorkerPool._finish)
     return result
+
+
+def _pcm(audio: np.ndarray) -> bytes:
+    return audio.astype("<i2").tobytes()
+
+
+def _send_ahead(name: str, data: bytes) -> None:
+    """In a worker, during a job: send ``data`` to the pool now, as the entry ``name`` of
+    the job's result (a dict) to come. A job that fails drops what it sent ahead."""
+    _CONNECTION.send_bytes(b"".join((_AHEAD, name.encode("ascii"), b"\0", data)))
+
+
+# The first byte of a message sent ahead (a result is a pickle: b"\x80"; or b"ready").
+_AHEAD = b"+"
 
 
 # JSON text of the fractions .0000 to .9999 (trailing zeros dropped, one digit kept) and of
@@ -301,6 +337,7 @@ class _Worker:
         child.close()
         self.ready = threading.Event()  # warmed up
         self.job: _Job | None = None
+        self.ahead: dict[str, bytes] = {}  # what its job sent ahead of its result
 
     def stop(self) -> None:
         try:
@@ -588,11 +625,14 @@ class WorkerPool:
                     )
                     break
                 job.started = time.perf_counter()
-                worker.job = job
+                worker.job, worker.ahead = job, {}
                 break
 
     def _finish(self, worker: _Worker, ok: bool, value: Any) -> None:
         job, worker.job = worker.job, None
+        ahead, worker.ahead = worker.ahead, {}
+        if ok and ahead and isinstance(value, dict):
+            value.update(ahead)
         if job is None:
             return
         self._pending -= 1
@@ -650,6 +690,10 @@ class WorkerPool:
         # One message of a worker: it is warm, or here is its job's result.
         with self._lock:
             if worker not in self._pool:
+                return
+            if data[:1] == _AHEAD:
+                name, _, value = bytes(data[1:]).partition(b"\0")
+                worker.ahead[name.decode("ascii")] = value
                 return
             if data == b"ready":
                 worker.ready.set()

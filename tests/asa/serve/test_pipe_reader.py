@@ -133,3 +133,40 @@ def test_a_pool_read_by_the_loop_is_closed_from_the_loop_too():
 
     pids = asyncio.run(scenario())
     assert pids and not any(_alive(pid) for pid in pids)
+
+
+def _ahead_then_fail() -> None:
+    """Run in a worker: send a result's entry ahead, then fail the job."""
+    from asa.serve.workers import _send_ahead
+
+    _send_ahead("pcm", b"not for the next job")
+    raise ValueError("failed after sending ahead")
+
+
+def _a_result_without_audio() -> dict:
+    return {"pcm": None}
+
+
+@pytest.mark.parametrize("read_by_the_loop", [False, True])
+def test_the_audio_sent_ahead_is_put_back_in_its_own_result_only(read_by_the_loop):
+    settings = Settings(backend="espeak", seed=4)
+    here = sentence_job("Sent on ahead of the rest.", settings)
+
+    async def scenario() -> tuple[dict, dict]:
+        pool = WorkerPool(workers=1, max_queue=2, model=None, backend="espeak")
+        await asyncio.to_thread(pool.start)
+        if read_by_the_loop:
+            pool.serve_on(asyncio.get_running_loop())
+        try:
+            there = await pool.run(sentence_job, "Sent on ahead of the rest.", settings)
+            with pytest.raises(ValueError, match="after sending ahead"):
+                await pool.run(_ahead_then_fail)
+            after = await pool.run(_a_result_without_audio)
+        finally:
+            await asyncio.to_thread(pool.close)
+        return there, after
+
+    there, after = asyncio.run(scenario())
+    assert there["pcm"] == here["pcm"] and len(here["pcm"]) > 1000
+    assert there["channels_json"] == here["channels_json"]
+    assert after == {"pcm": None}  # what the failed job sent ahead was dropped
