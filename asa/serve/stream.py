@@ -391,7 +391,11 @@ class _Session:
     async def _receive_loop(self) -> None:
         while True:
             try:
-                message = await asyncio.wait_for(self.ws.receive(), self.config.idle_timeout)
+                if _timeout is None:  # Python 3.10
+                    message = await asyncio.wait_for(self.ws.receive(), self.config.idle_timeout)
+                else:  # a deadline on this task, not a task per message as wait_for makes
+                    async with _timeout(self.config.idle_timeout):
+                        message = await self.ws.receive()
             except TimeoutError:
                 if not self._idle():
                     continue
