@@ -218,8 +218,10 @@ def _send_ahead(name: str, data: bytes) -> None:
     _CONNECTION.send_bytes(b"".join((_AHEAD, name.encode("ascii"), b"\0", data)))
 
 
-# The first byte of a message sent ahead (a result is a pickle: b"\x80"; or b"ready").
+# The first byte of a message sent ahead (a result is a pickle: b"\x80"; or b"ready"),
+# and how far its name's end may be.
 _AHEAD = b"+"
+_AHEAD_NAME = 64
 
 
 # JSON text of the fractions .0000 to .9999 (trailing zeros dropped, one digit kept) and of
@@ -692,8 +694,8 @@ class WorkerPool:
             if worker not in self._pool:
                 return
             if data[:1] == _AHEAD:
-                name, _, value = bytes(data[1:]).partition(b"\0")
-                worker.ahead[name.decode("ascii")] = value
+                end = bytes(data[:_AHEAD_NAME]).index(b"\0")
+                worker.ahead[bytes(data[1:end]).decode("ascii")] = bytes(data[end + 1 :])
                 return
             if data == b"ready":
                 worker.ready.set()
