@@ -358,53 +358,63 @@ class _Frames:
 
     The worker writes each message as :meth:`multiprocessing.connection.Connection.send_bytes`
     does: a 4-byte big-endian signed length (-1, then an 8-byte length, for a message of 2 GiB
-    or more), then the bytes. What has come of a message not yet whole waits in ``pending``.
+    or more), then the bytes. They are read into one buffer kept for the pipe's life (no
+    allocation per read), where what has come of a message not yet whole waits for the rest.
     """
 
     def __init__(self, connection) -> None:
         # A socket of its own (a duplicate of the pipe's descriptor) for MSG_DONTWAIT reads:
         # the pipe itself stays blocking for the pool's writes.
         self.sock = socket.socket(fileno=os.dup(connection.fileno()))
-        self.pending = bytearray()
+        self.buffer = bytearray(_PIPE_BYTES)
+        self.filled = 0  # bytes at the start of buffer: a message begun
 
-    def read(self) -> tuple[list[memoryview], bool]:
-        """The messages made whole by what can be read now (views of the bytes read), and
-        whether the pipe has ended."""
-        ended, messages = False, []
+    def read(self, handle: Callable[[memoryview], object]) -> bool:
+        """Call ``handle`` with each message made whole by what can be read now (a view
+        of the buffer, valid during the call only); return whether the pipe has ended."""
         while True:
-            try:
-                chunk = self.sock.recv(_PIPE_BYTES, socket.MSG_DONTWAIT)
-            except (BlockingIOError, InterruptedError):
-                break
-            except OSError:
-                ended = True
-                break
-            if not chunk:
-                ended = True
-                break
-            if self.pending:  # the rest of a message begun before
-                self.pending += chunk
-                chunk = self.pending
-            messages += self._messages(chunk)
-        return messages, ended
+            if self.filled == len(self.buffer):
+                self._grow(2 * len(self.buffer))
+            with memoryview(self.buffer) as view:
+                try:
+                    count = self.sock.recv_into(view[self.filled :], 0, socket.MSG_DONTWAIT)
+                except (BlockingIOError, InterruptedError):
+                    return False
+                except OSError:
+                    return True
+            if count == 0:
+                return True
+            self.filled += count
+            self._hand_on(handle)
 
-    def _messages(self, data: bytes | bytearray) -> list[memoryview]:
-        # The whole messages at the start of data, as views (a result's 300 KB are not
-        # copied again); what is left of a message begun waits in pending, a copy.
-        view, at, messages = memoryview(data), 0, []
-        while len(view) - at >= 4:
-            size, head = int.from_bytes(view[at : at + 4], "big", signed=True), 4
-            if size == -1:
-                if len(view) - at < 12:
+    def _hand_on(self, handle) -> None:
+        at, filled = 0, self.filled
+        with memoryview(self.buffer) as view:
+            while filled - at >= 4:
+                size, head = int.from_bytes(view[at : at + 4], "big", signed=True), 4
+                if size == -1:
+                    if filled - at < 12:
+                        break
+                    size, head = int.from_bytes(view[at + 4 : at + 12], "big"), 12
+                if filled - at - head < size:
                     break
-                size, head = int.from_bytes(view[at + 4 : at + 12], "big"), 12
-            if len(view) - at - head < size:
-                break
-            messages.append(view[at + head : at + head + size])
-            at += head + size
-        # A new buffer, not a resized one: the views handed out keep the old one.
-        self.pending = bytearray(view[at:])
-        return messages
+                with view[at + head : at + head + size] as message:
+                    handle(message)
+                at += head + size
+        if at:  # what is left of a message begun moves to the start
+            self.buffer[: filled - at] = self.buffer[at:filled]
+            self.filled = filled - at
+        if self.filled == 0 and len(self.buffer) > _PIPE_BYTES:
+            self.buffer = bytearray(_PIPE_BYTES)  # after a message larger than the pipe
+        elif self.filled >= 4:
+            size = int.from_bytes(self.buffer[:4], "big", signed=True)
+            if size >= 0 and 4 + size > len(self.buffer):
+                self._grow(4 + size)  # room for the whole of it, once
+
+    def _grow(self, size: int) -> None:
+        bigger = bytearray(size)
+        bigger[: self.filled] = self.buffer[: self.filled]
+        self.buffer = bigger
 
     def close(self) -> None:
         self.sock.close()
@@ -757,9 +767,7 @@ class WorkerPool:
         if frames is None:
             return
         try:
-            messages, ended = frames.read()
-            for data in messages:
-                self._received(worker, data)
+            ended = frames.read(lambda data: self._received(worker, data))
         except Exception:  # a fault here must not leave the loop watching a broken pipe
             _LOG.exception("reading a speech worker's pipe failed; the worker is restarted")
             ended = True

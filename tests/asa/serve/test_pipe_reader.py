@@ -9,7 +9,7 @@ import socket
 
 import pytest
 
-from asa.serve.workers import WorkerDied, WorkerPool, _Frames, sentence_job
+from asa.serve.workers import _PIPE_BYTES, WorkerDied, WorkerPool, _Frames, sentence_job
 from asa.settings import Settings
 
 
@@ -30,6 +30,14 @@ class _Ends:
         self.worker.close()
 
 
+def _read(frames: _Frames) -> tuple[list[bytes], bool]:
+    """What the loop's reader hands on now (copied: each view lasts one call) and whether
+    the pipe has ended."""
+    messages: list[bytes] = []
+    ended = frames.read(lambda view: messages.append(bytes(view)))
+    return messages, ended
+
+
 @pytest.fixture
 def ends():
     pair = _Ends()
@@ -41,27 +49,48 @@ def test_a_message_in_pieces_comes_whole_once_its_last_piece_is_read(ends):
     message = _framed(b"hello, pool")
     for cut in (1, 3, 4, 9):
         ends.worker.sendall(message[:cut])
-        assert ends.frames.read() == ([], False)
+        assert _read(ends.frames) == ([], False)
         ends.worker.sendall(message[cut:])
-        assert ends.frames.read() == ([b"hello, pool"], False)
+        assert _read(ends.frames) == ([b"hello, pool"], False)
 
 
 def test_messages_written_together_are_read_apart_and_in_order(ends):
     ends.worker.sendall(_framed(b"one") + _framed(b"") + _framed(b"three") + _framed(b"four")[:6])
-    assert ends.frames.read() == ([b"one", b"", b"three"], False)
-    assert ends.frames.read() == ([], False)  # the fourth is not whole yet
+    assert _read(ends.frames) == ([b"one", b"", b"three"], False)
+    assert _read(ends.frames) == ([], False)  # the fourth is not whole yet
 
 
 def test_the_long_form_of_the_length_is_read(ends):
     # Connection.send_bytes writes -1 and an 8-byte length for 2 GiB and more.
     ends.worker.sendall((-1).to_bytes(4, "big", signed=True) + (5).to_bytes(8, "big") + b"large")
-    assert ends.frames.read() == ([b"large"], False)
+    assert _read(ends.frames) == ([b"large"], False)
+
+
+def test_a_message_larger_than_the_buffer_comes_whole_and_the_buffer_shrinks_again(ends):
+    large = bytes(range(256)) * 20_000  # 5 MB, five times the buffer
+    message = _framed(large)
+    ends.worker.setblocking(False)
+    sent, received = 0, []
+    while sent < len(message):
+        try:
+            sent += ends.worker.send(message[sent : sent + 300_000])
+        except BlockingIOError:
+            pass
+        got, ended = _read(ends.frames)
+        received += got
+        assert not ended
+    while not received:
+        received += _read(ends.frames)[0]
+    assert received == [large]
+    ends.worker.sendall(_framed(b"small again"))
+    assert _read(ends.frames) == ([b"small again"], False)
+    assert len(ends.frames.buffer) == _PIPE_BYTES
 
 
 def test_the_end_of_the_pipe_comes_after_what_was_written_before_it(ends):
     ends.worker.sendall(_framed(b"last words") + _framed(b"cut short")[:8])
     ends.worker.close()
-    assert ends.frames.read() == ([b"last words"], True)
+    assert _read(ends.frames) == ([b"last words"], True)
 
 
 def _half_a_message_then_exit() -> None:
