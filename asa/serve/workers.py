@@ -28,7 +28,7 @@ import threading
 import time
 from collections import deque
 from collections.abc import Callable, Iterable
-from concurrent.futures import Future
+from concurrent.futures import Future, ThreadPoolExecutor
 from multiprocessing import connection as mp_connection
 from typing import Any
 
@@ -74,6 +74,17 @@ def _start_worker(model: str | None, backend: str) -> None:
     # a 7 ms full collection) lives as long as the worker: the collector leaves it be.
     gc.collect()
     gc.freeze()
+
+
+_ANALYSER: ThreadPoolExecutor | None = None
+
+
+def _analyser() -> ThreadPoolExecutor:
+    # The thread that tags each sentence while espeak speaks it (asa.pipeline.speak_overlapped).
+    global _ANALYSER
+    if _ANALYSER is None:
+        _ANALYSER = ThreadPoolExecutor(1, thread_name_prefix="asa-analysis")
+    return _ANALYSER
 
 
 def _r(value: float, decimals: int = 4) -> float:
@@ -135,18 +146,38 @@ def sentence_job(
         ``channels_json`` (the JSON object of
         those lists, as ``json.dumps`` writes it with no spaces), ``pcm`` (16-bit
         little-endian mono samples, or None) and ``lemmas`` (:func:`asa.serve.given.lemmas_of`
-        the sentence: what it leaves given).
+        the sentence: what it leaves given). In a worker the PCM is sent to the pool as
+        soon as espeak has spoken, ahead of the rest (:func:`_send_ahead`), and the pool
+        puts it back in the result.
     """
-    from asa.pipeline import speak_analysed
+    from asa.pipeline import speak_overlapped
     from asa.serve.given import lemmas_of, remembered, text_lemmas
 
     memory = tuple(given)
     for earlier in before:
         memory = remembered(memory, text_lemmas(earlier))
-    script, document = speak_analysed(text, settings, given=memory)
+    ahead: dict[str, bytes] = {}
+
+    def send_audio(speech) -> None:
+        # The audio (most of the result's bytes) goes to the pool while the gestures,
+        # tracks and message are made: the result that follows is a fifth of its size.
+        if speech.audio is not None:
+            ahead["pcm"] = _pcm(speech.audio)
+            _send_ahead("pcm", ahead["pcm"])
+
+    script, document = speak_overlapped(
+        text,
+        settings,
+        given=memory,
+        helper=_analyser(),
+        on_speech=send_audio if _CONNECTION is not None else None,
+    )
     speech, tracks = script.speech, script.tracks
     audio = speech.audio
     channels, channels_json = _rounded_channels(tracks.channels)
+    pcm = ahead.get("pcm")
+    if pcm is None and audio is not None:
+        pcm = _pcm(audio)
     result = {
         "duration": float(speech.duration),
         "sample_rate": speech.sample_rate if audio is not None else None,
@@ -162,7 +193,7 @@ def sentence_job(
         "n_frames": tracks.n_frames,
         "channels": channels if frames else None,
         "channels_json": channels_json,
-        "pcm": audio.astype("<i2").tobytes() if audio is not None else None,
+        "pcm": pcm,
         "lemmas": lemmas_of(document),
     }
     if written is not None:
@@ -172,7 +203,25 @@ def sentence_job(
         result["message"] = sentence_message(result, start=start, **fields)
         result["written"] = written
         result["words"] = result["phonemes"] = result["gestures"] = None
+    if ahead:
+        result["pcm"] = None  # sent ahead: the pool puts it back in (WorkerPool._finish)
     return result
+
+
+def _pcm(audio: np.ndarray) -> bytes:
+    return audio.astype("<i2").tobytes()
+
+
+def _send_ahead(name: str, data: bytes) -> None:
+    """In a worker, during a job: send ``data`` to the pool now, as the entry ``name`` of
+    the job's result (a dict) to come. A job that fails drops what it sent ahead."""
+    _CONNECTION.send_bytes(b"".join((_AHEAD, name.encode("ascii"), b"\0", data)))
+
+
+# The first byte of a message sent ahead (a result is a pickle: b"\x80"; or b"ready"),
+# and how far its name's end may be.
+_AHEAD = b"+"
+_AHEAD_NAME = 64
 
 
 # JSON text of the fractions .0000 to .9999 (trailing zeros dropped, one digit kept) and of
@@ -290,6 +339,7 @@ class _Worker:
         child.close()
         self.ready = threading.Event()  # warmed up
         self.job: _Job | None = None
+        self.ahead: dict[str, bytes] = {}  # what its job sent ahead of its result
 
     def stop(self) -> None:
         try:
@@ -303,6 +353,73 @@ class _Worker:
         self.connection.close()
 
 
+class _Frames:
+    """The messages coming down one worker's pipe, read without ever blocking.
+
+    The worker writes each message as :meth:`multiprocessing.connection.Connection.send_bytes`
+    does: a 4-byte big-endian signed length (-1, then an 8-byte length, for a message of 2 GiB
+    or more), then the bytes. They are read into one buffer kept for the pipe's life (no
+    allocation per read), where what has come of a message not yet whole waits for the rest.
+    """
+
+    def __init__(self, connection) -> None:
+        # A socket of its own (a duplicate of the pipe's descriptor) for MSG_DONTWAIT reads:
+        # the pipe itself stays blocking for the pool's writes.
+        self.sock = socket.socket(fileno=os.dup(connection.fileno()))
+        self.buffer = bytearray(_PIPE_BYTES)
+        self.filled = 0  # bytes at the start of buffer: a message begun
+
+    def read(self, handle: Callable[[memoryview], object]) -> bool:
+        """Call ``handle`` with each message made whole by what can be read now (a view
+        of the buffer, valid during the call only); return whether the pipe has ended."""
+        while True:
+            if self.filled == len(self.buffer):
+                self._grow(2 * len(self.buffer))
+            with memoryview(self.buffer) as view:
+                try:
+                    count = self.sock.recv_into(view[self.filled :], 0, socket.MSG_DONTWAIT)
+                except (BlockingIOError, InterruptedError):
+                    return False
+                except OSError:
+                    return True
+            if count == 0:
+                return True
+            self.filled += count
+            self._hand_on(handle)
+
+    def _hand_on(self, handle) -> None:
+        at, filled = 0, self.filled
+        with memoryview(self.buffer) as view:
+            while filled - at >= 4:
+                size, head = int.from_bytes(view[at : at + 4], "big", signed=True), 4
+                if size == -1:
+                    if filled - at < 12:
+                        break
+                    size, head = int.from_bytes(view[at + 4 : at + 12], "big"), 12
+                if filled - at - head < size:
+                    break
+                with view[at + head : at + head + size] as message:
+                    handle(message)
+                at += head + size
+        if at:  # what is left of a message begun moves to the start
+            self.buffer[: filled - at] = self.buffer[at:filled]
+            self.filled = filled - at
+        if self.filled == 0 and len(self.buffer) > _PIPE_BYTES:
+            self.buffer = bytearray(_PIPE_BYTES)  # after a message larger than the pipe
+        elif self.filled >= 4:
+            size = int.from_bytes(self.buffer[:4], "big", signed=True)
+            if size >= 0 and 4 + size > len(self.buffer):
+                self._grow(4 + size)  # room for the whole of it, once
+
+    def _grow(self, size: int) -> None:
+        bigger = bytearray(size)
+        bigger[: self.filled] = self.buffer[: self.filled]
+        self.buffer = bigger
+
+    def close(self) -> None:
+        self.sock.close()
+
+
 def _widen(connection) -> None:
     # A sentence's result (its PCM, about 300 KB) then passes in one write, not in pieces
     # each waiting for the other process to be scheduled and read.
@@ -314,8 +431,13 @@ def _widen(connection) -> None:
         pass  # the system's default buffers
 
 
+_CONNECTION = None  # in a worker: its end of the pipe
+
+
 def _serve(connection, model: str | None, backend: str) -> None:
     """A worker's life: warm up, then run the jobs its pipe brings, one at a time."""
+    global _CONNECTION
+    _CONNECTION = connection
     _start_worker(model, backend)
     connection.send_bytes(b"ready")
     while True:
@@ -341,9 +463,10 @@ class WorkerPool:
     """N worker processes behind a bounded queue of jobs.
 
     Each worker has its own pipe: a job is written straight to an idle worker's pipe by the
-    thread that submits it, and one reader thread of the pool receives every result (and
-    notices a worker that died, which it replaces) and hands the worker its next queued
-    job. A :class:`concurrent.futures.ProcessPoolExecutor` passes every job and result
+    thread that submits it, and one reader of the pool receives every result (and notices
+    a worker that died, which it replaces) and hands the worker its next queued job: a
+    thread of the pool's, or, once :meth:`serve_on` is called, the server's event loop
+    itself. A :class:`concurrent.futures.ProcessPoolExecutor` passes every job and result
     through a management thread and a queue feeder thread besides.
 
     Parameters
@@ -374,6 +497,9 @@ class WorkerPool:
         self._wake_reader, self._wake_writer = self._context.Pipe(duplex=False)
         self._closed = False
         self._reader: threading.Thread | None = None
+        # Once serve_on(loop): the loop that reads the pipes, and each watched pipe's reader.
+        self._loop: asyncio.AbstractEventLoop | None = None
+        self._watched: dict[_Worker, _Frames] = {}
 
     def start(self) -> None:
         """Start every worker and wait until each has warmed up (seconds, once)."""
@@ -391,6 +517,31 @@ class WorkerPool:
             while not worker.ready.wait(0.1):
                 if not worker.process.is_alive():
                     break  # the reader replaces it; its replacement warms up in turn
+
+    def serve_on(self, loop: asyncio.AbstractEventLoop) -> None:
+        """Read the workers' results in ``loop`` from now on (call it there, once started).
+
+        The loop then watches every pipe itself (``add_reader``), so a result reaches the
+        request awaiting it in the thread that reads it, without a hand-off from the pool's
+        reader thread, which ends (that hand-off, a wake-up of the loop from another thread,
+        took 0.2 ms a result, and some milliseconds at the 99th percentile). Partial messages
+        wait for their rest without blocking the loop. The pool is the loop's from then on:
+        :meth:`close` it before the loop ends.
+        """
+        with self._lock:
+            if self._closed or self._loop is not None:
+                return
+            self._loop = loop
+        if self._reader is not None:
+            try:
+                self._wake_writer.send_bytes(b"")  # the reader thread sees the loop and ends
+            except OSError:
+                pass
+            self._reader.join()
+        with self._lock:
+            pool = list(self._pool)
+        for worker in pool:
+            self._watch(worker)
 
     @property
     def pending(self) -> int:
@@ -486,11 +637,14 @@ class WorkerPool:
                     )
                     break
                 job.started = time.perf_counter()
-                worker.job = job
+                worker.job, worker.ahead = job, {}
                 break
 
     def _finish(self, worker: _Worker, ok: bool, value: Any) -> None:
         job, worker.job = worker.job, None
+        ahead, worker.ahead = worker.ahead, {}
+        if ok and ahead and isinstance(value, dict):
+            value.update(ahead)
         if job is None:
             return
         self._pending -= 1
@@ -514,10 +668,11 @@ class WorkerPool:
                 time.sleep(0.1)
 
     def _read_once(self) -> bool:
-        # Wait for results, ended workers or the wake-up of close(); False once closed.
+        # Wait for results, ended workers or the wake-up of close() or serve_on(); False
+        # once closed or once the loop reads.
         while True:
             with self._lock:
-                if self._closed:
+                if self._closed or self._loop is not None:
                     return False
                 ends = {w.connection: w for w in self._pool}
                 ends.update({w.process.sentinel: w for w in self._pool})
@@ -539,23 +694,34 @@ class WorkerPool:
                     except (EOFError, OSError):
                         self._replace(worker)
                         continue
-                    with self._lock:
-                        if data == b"ready":
-                            worker.ready.set()
-                        else:
-                            try:
-                                ok, value = pickle.loads(data)
-                            except Exception as error:  # e.g. an exception type not rebuilt
-                                ok, value = False, AsaError(f"a speech worker's reply: {error!r}")
-                            self._finish(worker, ok, value)
-                        self._dispatch()
+                    self._received(worker, data)
                 elif not worker.connection.poll():
                     self._replace(worker)  # ended, with nothing left to read
 
-    def _replace(self, worker: _Worker) -> None:
+    def _received(self, worker: _Worker, data: bytes | memoryview) -> None:
+        # One message of a worker: it is warm, or here is its job's result.
+        with self._lock:
+            if worker not in self._pool:
+                return
+            if data[:1] == _AHEAD:
+                end = bytes(data[:_AHEAD_NAME]).index(b"\0")
+                worker.ahead[bytes(data[1:end]).decode("ascii")] = bytes(data[end + 1 :])
+                return
+            if data == b"ready":
+                worker.ready.set()
+            else:
+                try:
+                    ok, value = pickle.loads(data)
+                except Exception as error:  # e.g. an exception type not rebuilt
+                    ok, value = False, AsaError(f"a speech worker's reply: {error!r}")
+                self._finish(worker, ok, value)
+            self._dispatch()
+
+    def _dropped(self, worker: _Worker) -> bool:
+        # Take an ended worker out of the pool (its job fails); whether it was in it.
         with self._lock:
             if self._closed or worker not in self._pool:
-                return
+                return False
             self._pool.remove(worker)
             if worker.job is not None:
                 self._finish(
@@ -563,14 +729,100 @@ class WorkerPool:
                     False,
                     WorkerDied("a speech worker stopped during the job; it was restarted, retry"),
                 )
-        worker.process.join(1)
-        worker.connection.close()
-        fresh = _Worker(self._context, self._model, self._backend)  # outside the lock: slow
+            return True
+
+    def _replace(self, worker: _Worker) -> None:
+        if self._dropped(worker):
+            self._respawn(worker)
+
+    def _respawn(self, dead: _Worker) -> None:
+        # Outside the lock and, once a loop reads, outside the loop: slow (a new process).
+        dead.process.join(1)
+        dead.connection.close()
+        fresh = _Worker(self._context, self._model, self._backend)
         with self._lock:
-            if self._closed:
-                fresh.stop()
+            closed = self._closed
+            if not closed:
+                self._pool.append(fresh)
+            loop = self._loop
+        if closed:
+            fresh.stop()
+        elif loop is not None:
+            try:
+                loop.call_soon_threadsafe(self._watch, fresh)
+            except RuntimeError:
+                pass  # the loop has ended (close() stops the worker)
+
+    # ---- the event loop's reading (serve_on)
+    def _watch(self, worker: _Worker) -> None:
+        with self._lock:
+            if self._closed or worker not in self._pool or worker in self._watched:
                 return
-            self._pool.append(fresh)
+            frames = self._watched[worker] = _Frames(worker.connection)
+        self._loop.add_reader(frames.sock.fileno(), self._on_pipe, worker)
+        self._loop.add_reader(worker.process.sentinel, self._on_end, worker)
+
+    def _on_pipe(self, worker: _Worker) -> None:
+        frames = self._watched.get(worker)
+        if frames is None:
+            return
+        try:
+            ended = frames.read(lambda data: self._received(worker, data))
+        except Exception:  # a fault here must not leave the loop watching a broken pipe
+            _LOG.exception("reading a speech worker's pipe failed; the worker is restarted")
+            ended = True
+        if ended:
+            self._lost(worker)
+
+    def _on_end(self, worker: _Worker) -> None:
+        self._on_pipe(worker)  # what it wrote before it ended comes first
+        if worker in self._watched:
+            self._lost(worker)
+
+    def _unwatch(self, worker: _Worker) -> None:
+        frames = self._watched.pop(worker, None)
+        if frames is None:
+            return
+        if not self._loop.is_closed():
+            self._loop.remove_reader(frames.sock.fileno())
+            self._loop.remove_reader(worker.process.sentinel)
+        frames.close()
+
+    def _lost(self, worker: _Worker) -> None:
+        self._unwatch(worker)
+        if self._dropped(worker):
+            self._loop.run_in_executor(None, self._respawn, worker)
+
+    def _unwatch_all(self) -> None:
+        for worker in list(self._watched):
+            self._unwatch(worker)
+
+    def _stop_watching(self) -> None:
+        # Called by close(), in whichever thread: the loop's readers are removed in the loop.
+        loop = self._loop
+        if loop is None:
+            return
+        try:
+            running = asyncio.get_running_loop()
+        except RuntimeError:
+            running = None
+        if running is loop or loop.is_closed() or not loop.is_running():
+            self._unwatch_all()
+            return
+        done = threading.Event()
+
+        def unwatch() -> None:
+            try:
+                self._unwatch_all()
+            finally:
+                done.set()
+
+        try:
+            loop.call_soon_threadsafe(unwatch)
+        except RuntimeError:  # closed meanwhile
+            self._unwatch_all()
+            return
+        done.wait(5)
 
     def close(self) -> None:
         """Stop the workers: queued jobs are dropped, running ones finish first."""
@@ -583,6 +835,7 @@ class WorkerPool:
                 self._pending -= 1
             self._queue.clear()
             pool, self._pool = self._pool, []
+        self._stop_watching()
         try:
             self._wake_writer.send_bytes(b"")
         except OSError:
