@@ -985,9 +985,8 @@ class Synthesis:
                 check_duration(offset / sr, what="the espeak speech")
             for i, piece in helper.results().items():
                 done.setdefault(i, piece)
-            self._helper = None
-            helper.stop()
-        chunks: list[bytes | bytearray | memoryview] = []
+        # Each piece's samples in text order: bytes spoken here, or a span of the helper's file.
+        chunks: list[bytearray | _Span] = []
         phonemes: list[TimedPhoneme] = []
         owner: list[int | None] = []  # word index of each phoneme (None for pauses)
         offset = 0  # samples before the current piece
@@ -1005,11 +1004,12 @@ class Synthesis:
             # Stop as soon as the speech passes the duration limit, before its audio grows
             # further (a text can outrun the word-count estimate made before synthesis).
             check_duration(offset / sr, what="the espeak speech")
-        self.close()  # the library is free again; what follows is Python
         import numpy as np  # here, not at the top: see Synthesis
 
-        # One copy of every piece's samples, into a writable (bytearray) buffer.
-        audio = np.frombuffer(bytearray().join(chunks), dtype=np.int16)
+        # Every sample copied once, into place: the helper's straight from its file.
+        audio = np.empty(offset, dtype=np.int16)
+        _gather(chunks, memoryview(audio).cast("B"), helper)
+        self.close()  # the library is free again, the helper reaped; what follows is Python
         timed = _timed_words(self._words, phonemes, owner, duration=offset / sr)
         phonemes = tuple(phonemes)
         if not any(p.stress for p in phonemes):
@@ -1056,9 +1056,37 @@ class Synthesis:
         return audio, rows, owner
 
 
+class _Span:
+    """Samples the helper wrote: ``size`` bytes from ``begin`` in its file."""
+
+    __slots__ = ("begin", "size")
+
+    def __init__(self, begin: int, size: int) -> None:
+        self.begin, self.size = begin, size
+
+    def __len__(self) -> int:
+        return self.size
+
+
 # A piece's samples are bytes (16-bit, native order) until the speech is put together.
-_Piece = tuple[bytearray | memoryview, list[tuple[str, int, int, int | None]], list[int | None]]
+_Piece = tuple[bytearray | _Span, list[tuple[str, int, int, int | None]], list[int | None]]
 _SAMPLE_BYTES = 2
+
+
+def _gather(chunks: Sequence[bytearray | _Span], into: memoryview, helper: _Helper | None) -> None:
+    """Copy the pieces' samples one after the other into ``into`` (as many bytes as they have).
+
+    Spans are read from the helper's file straight into place: no buffer of their own
+    (4.5 MB for the 615-word benchmark text) is filled and copied again.
+    """
+    at = 0
+    for chunk in chunks:
+        size = len(chunk)
+        if isinstance(chunk, _Span):
+            helper.read_into(into[at : at + size], chunk.begin)
+        else:
+            into[at : at + size] = chunk
+        at += size
 
 
 def _may_fork(engine: _Engine, voice: str, pieces: Sequence[tuple[int, int]]) -> bool:
@@ -1127,24 +1155,38 @@ class _Helper:
         self._pid = pid
 
     def results(self) -> dict[int, _Piece]:
-        """The pieces the copy spoke (none if it failed), once it has finished."""
+        """The pieces the copy spoke (none if it failed), once it has finished.
+
+        Their samples stay in the copy's file (:class:`_Span`, read by :meth:`read_into`):
+        the message that lists them is the last thing the copy writes, so a whole message
+        means whole samples, and its exit (the teardown of a copy of this process) is not
+        waited for here but in :meth:`stop`.
+        """
         received = []
         with os.fdopen(self._read, "rb", closefd=False) as stream:
             while block := stream.read(1 << 16):
                 received.append(block)
-        if self._reap() != 0:
-            return {}
         try:
             pieces = marshal.loads(b"".join(received))
-            samples = bytearray(os.fstat(self._samples).st_size)
-            _read_all(self._samples, memoryview(samples))
+            size = os.fstat(self._samples).st_size
         except Exception:
-            return {}
-        view = memoryview(samples)
-        return {
-            i: (view[begin * _SAMPLE_BYTES : end * _SAMPLE_BYTES], rows, owner)
+            return {}  # it failed before its message was whole (a crash, an error)
+        spans = {
+            i: (_Span(begin * _SAMPLE_BYTES, (end - begin) * _SAMPLE_BYTES), rows, owner)
             for i, (begin, end, rows, owner) in pieces.items()
         }
+        if any(span.begin + span.size > size for span, _, _ in spans.values()):
+            return {}  # never for a message of the copy's: its samples were written first
+        return spans
+
+    def read_into(self, buffer: memoryview, begin: int) -> None:
+        """Fill ``buffer`` from byte ``begin`` of the copy's samples file."""
+        at = 0
+        while at < len(buffer):
+            got = os.preadv(self._samples, [buffer[at:]], begin + at)
+            if got <= 0:
+                raise OSError("the samples file ended early")  # results() checked its size
+            at += got
 
     def stop(self) -> None:
         """End the copy if it still runs, reap it and close what it shared."""
@@ -1222,16 +1264,6 @@ def _write_all(fd: int, data) -> None:
     view = memoryview(data)
     while view:
         view = view[os.write(fd, view) :]
-
-
-def _read_all(fd: int, buffer: memoryview) -> None:
-    # The whole file from its start: a read may return less than asked for.
-    at = 0
-    while at < len(buffer):
-        got = os.preadv(fd, [buffer[at:]], at)
-        if got <= 0:
-            raise OSError("the samples file ended early")
-        at += got
 
 
 def _end_with(parent: int) -> None:

@@ -403,3 +403,57 @@ def test_auto_falls_back_when_espeak_fails_while_it_speaks(monkeypatch, forks):
 
 def _no_pyttsx3(*args, **kwargs):
     raise SpeechBackendError("pyttsx3: not here")
+
+
+def test_the_helpers_samples_are_read_before_it_has_exited(monkeypatch, forks):
+    # Its message is the last thing the helper writes: once it is whole, the samples are
+    # read into place while the copy's exit (the teardown of a copy of this process) runs.
+    text = _text(np.random.default_rng(15), 14)
+    alone = _sequential(monkeypatch, text)
+    parent, leave = os.getpid(), os._exit
+
+    def lingering_exit(status):
+        if os.getpid() != parent:
+            time.sleep(30)  # ended sooner by the SIGKILL of Synthesis.close
+        leave(status)
+
+    monitored = []
+    results = espeak._Helper.results
+
+    def spy(self):
+        got = results(self)
+        monitored.append(os.waitpid(self._pid, os.WNOHANG))  # (0, 0): still running
+        return got
+
+    monkeypatch.setattr(os, "_exit", lingering_exit)
+    monkeypatch.setattr(espeak._Helper, "results", spy)
+    started = time.monotonic()
+    _same(espeak.synthesize(text), alone)
+    assert time.monotonic() - started < 20
+    assert monitored == [(0, 0)]
+    assert len(forks) == 1 and _gone(forks[0])
+
+
+def test_samples_missing_from_the_helpers_file_are_spoken_here(monkeypatch, forks):
+    text = _text(np.random.default_rng(16), 14)
+    alone = _sequential(monkeypatch, text)
+    parent, write_all = os.getpid(), espeak._write_all
+
+    def loses_half(fd, data):
+        if os.getpid() != parent:
+            data = memoryview(data)[: len(data) // 2]
+        write_all(fd, data)
+
+    delivered = []
+    results = espeak._Helper.results
+
+    def spy(self):
+        got = results(self)
+        delivered.append(got)
+        return got
+
+    monkeypatch.setattr(espeak, "_write_all", loses_half)
+    monkeypatch.setattr(espeak._Helper, "results", spy)
+    _same(espeak.synthesize(text), alone)
+    assert delivered == [{}]  # its message listed samples the file does not hold
+    assert len(forks) == 1 and _gone(forks[0])
