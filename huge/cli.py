@@ -6,7 +6,8 @@ Each subcommand is a module of :mod:`huge.commands` with ``HELP`` (one line),
 
 Start-up is paid on every call, so a command module imports nothing heavy at its top
 (its ``add_arguments`` and ``run`` import what they use), and only the chosen command's
-``add_arguments`` is called: ``asa --help`` reads the ``HELP`` lines and nothing else.
+``add_arguments`` is called: ``asa --help`` reads the ``HELP`` lines and nothing else. A
+call that names its command first (``asa speak ...``) imports that command's module alone.
 """
 
 from __future__ import annotations
@@ -42,10 +43,20 @@ def _command_names(package: ModuleType) -> list[str]:
     return sorted(names)
 
 
-def _discover(package: ModuleType) -> dict[str, ModuleType]:
+def _discover(package: ModuleType, argv: Sequence[str]) -> dict[str, ModuleType]:
+    """The commands' modules by command name: that of the command ``argv`` names first, if
+    it names one, else all of them (for the program's ``--help`` and its usage errors).
+
+    One command's module and parser, rather than a dozen, are what a command needs: the
+    others cost an `asa speak` 5-7 ms before its speech can start (their imports, and an
+    argparse parser each, whose messages are looked up in gettext's catalogues).
+    """
+    names = {name.replace("_", "-"): name for name in _command_names(package)}
+    if argv and argv[0] in names:
+        names = {argv[0]: names[argv[0]]}
     return {
-        name.replace("_", "-"): importlib.import_module(f"{package.__name__}.{name}")
-        for name in _command_names(package)
+        command: importlib.import_module(f"{package.__name__}.{name}")
+        for command, name in names.items()
     }
 
 
@@ -153,7 +164,8 @@ def run_commands(
     parser = _Parser(prog=prog, description=description)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_CommandParser)
     sub.required = True
-    for name, module in _discover(package).items():
+    arguments = sys.argv[1:] if argv is None else argv
+    for name, module in _discover(package, arguments).items():
         sub.add_parser(name, help=module.HELP, description=module.HELP, module=module)
     args = parser.parse_args(argv)
     if argv is None and collecting:

@@ -89,6 +89,9 @@ def test_speak_imports_only_what_it_uses(tmp_path):
     assert _third_party(modules) == SPEAK_PACKAGES
     assert not modules & HEAVY_STDLIB
     assert not modules & NOT_FOR_SPEAK
+    # The command named first is the one whose module is imported (huge.cli._discover).
+    commands = {m for m in _modules(tmp_path, "speak", "Hi.", "-o", "y.json") if ".commands." in m}
+    assert commands == {"asa.commands.speak", "asa.commands._options", "asa.commands._outputs"}
 
 
 @pytest.mark.slow

@@ -115,6 +115,30 @@ def test_only_the_chosen_command_gets_its_arguments(package, capsys):
         _run(package, ["broken"])
 
 
+def test_a_command_named_first_is_the_one_module_imported(package, capsys):
+    # `asa speak ...` needs neither the other commands' modules nor their parsers; the
+    # program's --help and a name that is no command still see all of them.
+    root = package.__path__[0]
+    with open(f"{root}/quiet_down.py", "w") as module:
+        module.write('HELP = "say nothing"\ndef add_arguments(parser):\n    pass\n')
+        module.write("def run(args):\n    return 0\n")
+    importlib.invalidate_caches()
+    other = "fakecommands.quiet_down"
+    assert _run(package, ["shout"]) == 0
+    assert other not in sys.modules
+    with pytest.raises(SystemExit) as stopped:
+        _run(package, ["shoot"])
+    assert stopped.value.code == 2 and other in sys.modules
+    assert "invalid choice: 'shoot'" in capsys.readouterr().err
+    del sys.modules[other]
+    assert _run(package, ["quiet-down"]) == 0
+    assert "fakecommands.shout" in sys.modules  # imported by the first call
+    with pytest.raises(SystemExit):
+        _run(package, ["--help"])
+    out = capsys.readouterr().out
+    assert "say nothing" in out and "warn, then maybe fail" in out
+
+
 _BLAS_PROBE = """
 import atexit, os, sys
 from huge.cli import main

@@ -63,3 +63,46 @@ def test_a_truncated_table_says_reinstall(tmp_path):
         path.write_bytes(data[:cut])
         with pytest.raises(resources.ResourceError, match="reinstall asa"):
             resources.load_arrays(path, ("format", "ints"), what="test tables", version=1)
+
+
+_LEAN_PROBE = """
+import json, sys
+{first}
+from asa.lexical import resources
+text = "Dr. Lee met Mr. Smith at 10 a.m. on Jan. 5. They spoke. \\"Why?\\" he asked."
+spans = list(resources.sentence_splitter().span_tokenize(text))
+loaded = sorted(m for m in sys.modules if m.startswith("punkt"))
+import punkt
+whole = [punkt.sent_tokenize("Hi there. How are you?"), callable(punkt.train)]
+whole.append(punkt.model.load_model is punkt.load_model)
+print(json.dumps([spans, loaded, whole]))
+"""
+
+
+def _lean_probe(first: str):
+    import json
+    import subprocess
+    import sys
+
+    result = subprocess.run(
+        [sys.executable, "-c", _LEAN_PROBE.format(first=first)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=True,
+    )
+    return json.loads(result.stdout)
+
+
+def test_the_splitter_imports_only_punkts_tokenizer_and_punkt_stays_whole():
+    # punkt's __init__ imports its trainer and model readers (8 ms of a speak before the
+    # speech starts): the splitter's classes come from their modules, and the package's
+    # __init__ runs when other code first uses it.
+    spans, loaded, whole = _lean_probe("")
+    assert "punkt.inference.tokenizer" in loaded and "punkt.model.parameters" in loaded
+    assert not [m for m in loaded if m.startswith(("punkt.training", "punkt.model.reader"))]
+    assert whole == [["Hi there.", "How are you?"], True, True]
+    # The same splitter as with the whole package imported first.
+    imported_first, loaded_first, _ = _lean_probe("import punkt")
+    assert spans == imported_first and len(spans) == 4
+    assert "punkt.training" in loaded_first
