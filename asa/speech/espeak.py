@@ -969,31 +969,15 @@ class Synthesis:
     def _finish(self) -> Speech:
         n = len(self._pieces)
         sr = self._engine.sample_rate
-        done: dict[int, _Piece] = {}
-        offset = 0
-        helper = self._helper
-        if helper is not None:
-            # From the first piece on, until the next one is the helper's.
-            claims = helper.claims
-            while True:
-                i = claims[0]
-                if i >= claims[1]:
-                    break
-                claims[0] = i + 1
-                done[i] = piece = self._piece(i)
-                offset += len(piece[0]) // _SAMPLE_BYTES
-                check_duration(offset / sr, what="the espeak speech")
-            for i, piece in helper.results().items():
-                done.setdefault(i, piece)
         # Each piece's samples in text order: bytes spoken here, or a span of the helper's file.
         chunks: list[bytearray | _Span] = []
         phonemes: list[TimedPhoneme] = []
         owner: list[int | None] = []  # word index of each phoneme (None for pauses)
-        offset = 0  # samples before the current piece
-        for i in range(n):
-            piece = done.pop(i, None)
-            if piece is None:
-                piece = self._piece(i)
+        offset = 0  # samples before the next piece
+
+        def take(piece: _Piece) -> None:
+            # The next piece in text order joins the speech.
+            nonlocal offset
             audio, rows, owners = piece
             for (symbol, begin, finish, stress), word in zip(rows, owners, strict=True):
                 start, end = (offset + begin) / sr, (offset + finish) / sr
@@ -1004,6 +988,24 @@ class Synthesis:
             # Stop as soon as the speech passes the duration limit, before its audio grows
             # further (a text can outrun the word-count estimate made before synthesis).
             check_duration(offset / sr, what="the espeak speech")
+
+        helper = self._helper
+        received: dict[int, _Piece] = {}
+        if helper is not None:
+            # From the first piece on, until the next one is the helper's; each joins the
+            # speech as it is spoken, while the helper speaks its last ones.
+            claims = helper.claims
+            while True:
+                i = claims[0]
+                if i >= claims[1]:
+                    break
+                claims[0] = i + 1
+                take(self._piece(i))
+            received = helper.results()
+        for i in range(len(chunks), n):
+            piece = received.pop(i, None)
+            take(self._piece(i) if piece is None else piece)
+
         import numpy as np  # here, not at the top: see Synthesis
 
         # Every sample copied once, into place: the helper's straight from its file.
