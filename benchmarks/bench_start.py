@@ -10,7 +10,8 @@ editable install under ``PYTHONDONTWRITEBYTECODE`` would otherwise repeat on eve
 1. Whole process, paired runs: ``asa speak -f <text> -o x.bml --wav x.wav`` against the
    ``espeak-ng`` program (``espeak-ng -f <text> -w x.wav``, Debian's ``espeak-ng`` package)
    on the same 615-word text (``bench_speak.build_text``); the median of the per-pair ratios
-   (target <= 1.5). Skipped, with a message, where ``espeak-ng`` is not installed.
+   (target <= 1.5). Skipped, with a message, where ``espeak-ng`` is not installed. After
+   each pair a run without ``--wav`` gives what the WAV costs, as the median difference.
 2. ``asa speak "Hello world." -o x.json``, median seconds (target <= 0.35 s).
 3. ``asa --help``, median seconds (target <= 0.15 s).
 4. ``asa speak -f <text> -o x.bml`` (espeak backend): peak RSS (target <= 120 MB).
@@ -108,12 +109,16 @@ def bench_processes(text_file: Path, cwd: Path, pairs: int) -> None:
         print(f"asa speak -f text -o x.bml --wav x.wav: {seconds:.3f} s, peak RSS {rss:.0f} MB")
     else:
         program = [espeak, "-f", str(text_file), "-w", "espeak.wav"]
-        ratios, asa_runs, espeak_runs = [], [], []
+        # The speak without --wav in the same minutes, for what the WAV costs: medians of
+        # runs minutes apart (the RSS line below) differ by more than that on a shared machine.
+        script_only = [*asa, "speak", "-f", str(text_file), "-o", "x.bml"]
+        ratios, asa_runs, espeak_runs, wav_costs = [], [], [], []
         for _ in range(pairs):
             asa_run, espeak_run = _run(speak, cwd), _run(program, cwd)
             asa_runs.append(asa_run)
             espeak_runs.append(espeak_run)
             ratios.append(asa_run[0] / espeak_run[0])
+            wav_costs.append(asa_run[0] - _run(script_only, cwd)[0])
         ratio = statistics.median(ratios)
         print(
             f"asa speak -f text -o x.bml --wav x.wav: median "
@@ -128,6 +133,10 @@ def bench_processes(text_file: Path, cwd: Path, pairs: int) -> None:
         print(
             f"  ratio (median of {pairs} pairs): {ratio:.2f} "
             f"(target <= {TARGET_ESPEAK_RATIO}) {_verdict(ratio <= TARGET_ESPEAK_RATIO)}"
+        )
+        print(
+            f"  --wav x.wav costs {statistics.median(wav_costs) * 1e3:.1f} ms (median of the "
+            "same runs less a speak -f text -o x.bml run right after each pair)"
         )
     hello, hello_rss = _median_run([*asa, "speak", "Hello world.", "-o", "x.json"], cwd, pairs)
     print(
