@@ -111,6 +111,14 @@ def test_speak_starts_speaking_before_numpy_and_the_later_stages_load(tmp_path):
     later |= {"json"}  # the gesture model's reader
     assert not modules & later
     assert {"asa.lexical.analyze", "asa.speech.espeak", "asa.pipeline"} <= modules
+    # Nor the other commands' modules, nor punkt's trainer and model readers (its
+    # tokenizer's modules come without the package's __init__: asa.lexical.resources).
+    assert not {m for m in modules if m.startswith("asa.commands.")} - {
+        "asa.commands.speak",
+        "asa.commands._options",
+        "asa.commands._outputs",
+    }
+    assert not {m for m in modules if m.startswith(("punkt.training", "punkt.model.reader"))}
 
 
 @pytest.mark.slow

@@ -457,3 +457,31 @@ def test_samples_missing_from_the_helpers_file_are_spoken_here(monkeypatch, fork
     _same(espeak.synthesize(text), alone)
     assert delivered == [{}]  # its message listed samples the file does not hold
     assert len(forks) == 1 and _gone(forks[0])
+
+
+def test_a_failing_write_after_a_shared_speech_leaves_no_file_and_no_process(
+    monkeypatch, forks, tmp_path, capsys
+):
+    # The disk fills up while the WAV is written: exit 2, one line, neither output nor a
+    # temporary left, and the helper that spoke half of the text reaped.
+    import errno
+
+    from asa.cli import main
+    from asa.commands import _outputs
+
+    source = tmp_path / "long.txt"
+    source.write_text(_text(np.random.default_rng(17), 14), encoding="utf-8")
+    write_to = _outputs.RenderedOutput.write_to
+
+    def fills_the_disk(self, stream):
+        if self.size > 1_000_000:  # the WAV
+            raise OSError(errno.ENOSPC, "No space left on device")
+        write_to(self, stream)
+
+    monkeypatch.setattr(_outputs.RenderedOutput, "write_to", fills_the_disk)
+    bml, wav = tmp_path / "x.bml", tmp_path / "x.wav"
+    assert main(["speak", "-f", str(source), "-o", str(bml), "--wav", str(wav)]) == 2
+    message = capsys.readouterr().err.strip()
+    assert message.startswith("asa: error: No space left on device") and "\n" not in message
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["long.txt"]
+    assert len(forks) == 1 and _gone(forks[0])
