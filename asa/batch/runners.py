@@ -9,9 +9,11 @@ started and waits for what has, so no output is left half written.
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
 import os
 import signal
+import threading
 from collections import deque
 from collections.abc import Callable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -69,6 +71,25 @@ def _ignore_interrupts() -> None:
     # submitting, lets the running jobs finish their atomic writes and shuts the pool down;
     # a worker interrupted in the speech library would only print a traceback.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+@contextlib.contextmanager
+def _interrupts_held():
+    # The pool starts its workers inside submit(). A worker that Ctrl-C reaches before
+    # _ignore_interrupts has run (while its interpreter starts) prints a KeyboardInterrupt
+    # traceback. Holding SIGINT back from the main thread while it starts them gives the new
+    # process a mask that blocks SIGINT from its first instruction; a Ctrl-C meanwhile is
+    # not lost but delivered to this process as the block ends.
+    if threading.current_thread() is not threading.main_thread() or not hasattr(
+        signal, "pthread_sigmask"
+    ):
+        yield
+        return
+    held = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, held)
 
 
 def _pool(workers: int) -> ProcessPoolExecutor:
@@ -144,9 +165,11 @@ def run_local(
     def submit(job: Job, alone: bool) -> bool:
         # A worker may die between two submissions; the pool then refuses new work.
         try:
-            pending[pool.submit(function, job)] = (job, alone)
+            with _interrupts_held():
+                future = pool.submit(function, job)
         except BrokenProcessPool:
             return False
+        pending[future] = (job, alone)
         return True
 
     try:

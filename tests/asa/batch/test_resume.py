@@ -92,7 +92,7 @@ def test_kill_9_then_resume_equals_an_uninterrupted_run(fast, tmp_path, write_te
 @pytest.mark.slow
 def test_ctrl_c_reports_what_was_done_and_a_rerun_resumes(fast, tmp_path, write_texts, tree_bytes):
     source = tmp_path / "in"
-    names = write_texts(source, 30, seed=22, sentences=4)
+    names = write_texts(source, 60, seed=22, sentences=4)
     out = tmp_path / "out"
     process = subprocess.Popen(
         _command(source, out, fast),

@@ -1,11 +1,14 @@
 """Runners: bounded windows of jobs in flight, crashed workers, early stop."""
 
+import os
+import signal
+import sys
 import textwrap
 
 import pytest
 
 from asa.batch.plan import Job
-from asa.batch.runners import WINDOW_PER_WORKER, run_local, run_serial
+from asa.batch.runners import WINDOW_PER_WORKER, _interrupts_held, run_local, run_serial
 from asa.batch.work import DONE, FAILED, Result
 
 
@@ -40,6 +43,12 @@ def helpers(tmp_path, monkeypatch):
                     open(marker, "w").close()
                     time.sleep(120)
                 return Result(relative=job.relative, status="done")
+
+            def interrupt_mask(job):
+                # The signals this worker has blocked (SigBlk of /proc/self/status, hex).
+                with open("/proc/self/status") as status:
+                    line = next(line for line in status if line.startswith("SigBlk:"))
+                return Result(relative=job.relative, status="done", reason=line.split()[1])
 
             def echo(job):
                 if "bomb" in job.relative:
@@ -87,6 +96,27 @@ def test_a_dying_worker_fails_only_its_own_input(helpers):
     failed = sorted(name for name, result in results.items() if result.status == FAILED)
     assert failed == ["bomb-a.txt", "bomb-b.txt"]
     assert "worker process died" in results["bomb-a.txt"].reason
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc/self/status")
+def test_workers_start_with_ctrl_c_held_back_and_this_process_keeps_it(helpers):
+    # A Ctrl-C that reached a worker while its interpreter started printed a traceback.
+    names = [f"f{index:02d}.txt" for index in range(6)]
+    results = list(run_local(_jobs(names), workers=2, function=helpers.interrupt_mask))
+    assert sorted(r.relative for r in results) == names
+    for result in results:
+        assert int(result.reason, 16) & (1 << (signal.SIGINT - 1)), result.reason
+    assert signal.SIGINT not in signal.pthread_sigmask(signal.SIG_BLOCK, set())
+
+
+@pytest.mark.skipif(not hasattr(signal, "pthread_sigmask"), reason="no signal masks here")
+def test_a_ctrl_c_while_workers_start_reaches_this_process_after():
+    reached = False
+    with pytest.raises(KeyboardInterrupt):
+        with _interrupts_held():
+            os.kill(os.getpid(), signal.SIGINT)
+            reached = True
+    assert reached
 
 
 @pytest.mark.timeout(60)
