@@ -9,11 +9,9 @@ started and waits for what has, so no output is left half written.
 
 from __future__ import annotations
 
-import contextlib
 import multiprocessing
 import os
 import signal
-import threading
 from collections import deque
 from collections.abc import Callable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -22,6 +20,7 @@ from concurrent.futures.process import BrokenProcessPool
 from asa.batch.plan import Job
 from asa.batch.work import Result, convert_one, failure
 from asa.errors import AsaError, MissingExtraError, ParameterError
+from asa.interrupts import children_spared
 
 __all__ = [
     "CONNECT_TIMEOUT",
@@ -71,25 +70,6 @@ def _ignore_interrupts() -> None:
     # submitting, lets the running jobs finish their atomic writes and shuts the pool down;
     # a worker interrupted in the speech library would only print a traceback.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
-@contextlib.contextmanager
-def _interrupts_held():
-    # The pool starts its workers inside submit(). A worker that Ctrl-C reaches before
-    # _ignore_interrupts has run (while its interpreter starts) prints a KeyboardInterrupt
-    # traceback. Holding SIGINT back from the main thread while it starts them gives the new
-    # process a mask that blocks SIGINT from its first instruction; a Ctrl-C meanwhile is
-    # not lost but delivered to this process as the block ends.
-    if threading.current_thread() is not threading.main_thread() or not hasattr(
-        signal, "pthread_sigmask"
-    ):
-        yield
-        return
-    held = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    try:
-        yield
-    finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, held)
 
 
 def _pool(workers: int) -> ProcessPoolExecutor:
@@ -165,7 +145,7 @@ def run_local(
     def submit(job: Job, alone: bool) -> bool:
         # A worker may die between two submissions; the pool then refuses new work.
         try:
-            with _interrupts_held():
+            with children_spared():  # submit starts the pool's workers
                 future = pool.submit(function, job)
         except BrokenProcessPool:
             return False

@@ -35,6 +35,7 @@ from typing import Any
 import numpy as np
 
 from asa.errors import AsaError
+from asa.interrupts import children_spared
 from asa.settings import Settings
 
 __all__ = [
@@ -335,7 +336,8 @@ class _Worker:
         self.process = context.Process(
             target=_serve, args=(child, model, backend), name="asa-serve-worker", daemon=True
         )
-        self.process.start()
+        with children_spared():
+            self.process.start()
         child.close()
         self.ready = threading.Event()  # warmed up
         self.job: _Job | None = None

@@ -1,6 +1,5 @@
 """Runners: bounded windows of jobs in flight, crashed workers, early stop."""
 
-import os
 import signal
 import sys
 import textwrap
@@ -8,7 +7,7 @@ import textwrap
 import pytest
 
 from asa.batch.plan import Job
-from asa.batch.runners import WINDOW_PER_WORKER, _interrupts_held, run_local, run_serial
+from asa.batch.runners import WINDOW_PER_WORKER, run_local, run_serial
 from asa.batch.work import DONE, FAILED, Result
 
 
@@ -107,16 +106,6 @@ def test_workers_start_with_ctrl_c_held_back_and_this_process_keeps_it(helpers):
     for result in results:
         assert int(result.reason, 16) & (1 << (signal.SIGINT - 1)), result.reason
     assert signal.SIGINT not in signal.pthread_sigmask(signal.SIG_BLOCK, set())
-
-
-@pytest.mark.skipif(not hasattr(signal, "pthread_sigmask"), reason="no signal masks here")
-def test_a_ctrl_c_while_workers_start_reaches_this_process_after():
-    reached = False
-    with pytest.raises(KeyboardInterrupt):
-        with _interrupts_held():
-            os.kill(os.getpid(), signal.SIGINT)
-            reached = True
-    assert reached
 
 
 @pytest.mark.timeout(60)

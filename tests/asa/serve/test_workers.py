@@ -5,6 +5,8 @@ from __future__ import annotations
 import asyncio
 import json
 import os
+import signal
+import sys
 import time
 
 import numpy as np
@@ -91,3 +93,22 @@ def test_a_dead_worker_is_replaced(small):
     result = asyncio.run(small.run(sentence_job, "Back again.", Settings(backend="espeak")))
     assert result["words"]
     assert small.pids() and small.pids() != before
+
+
+def _blocks_sigint(pid: int) -> bool:
+    with open(f"/proc/{pid}/status") as status:
+        line = next(line for line in status if line.startswith("SigBlk:"))
+    return bool(int(line.split()[1], 16) & (1 << (signal.SIGINT - 1)))
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc/<pid>/status")
+def test_workers_start_with_ctrl_c_blocked_and_the_server_keeps_it(small):
+    # A Ctrl-C that reached a worker while its interpreter started printed a traceback.
+    assert small.pids() and all(_blocks_sigint(pid) for pid in small.pids())
+    assert signal.SIGINT not in signal.pthread_sigmask(signal.SIG_BLOCK, set())
+    # A replacement, started from a thread of the pool, is spared as the first was.
+    before = small.pids()
+    with pytest.raises(WorkerDied):
+        asyncio.run(small.run(os._exit, 3))
+    asyncio.run(small.run(sentence_job, "Back again.", Settings(backend="espeak")))
+    assert small.pids() != before and all(_blocks_sigint(pid) for pid in small.pids())
