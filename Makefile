@@ -8,6 +8,10 @@ BIN    := $(VENV)/bin
 MAIN_STAMP := $(VENV)/.installed-main
 # The dev extra on top (tests, lint, benchmarks, the compilers of the shipped tables).
 STAMP  := $(VENV)/.installed
+# Byte-compiled as `pip install` of a wheel would: an editable install leaves that to the
+# first import, which PYTHONDONTWRITEBYTECODE turns off, and then every command compiles
+# asa and huge again (0.07 s of a 0.15 s `asa speak "Hello world."`).
+COMPILE := $(BIN)/python -m compileall -q asa huge
 
 .PHONY: demo test lint format bench corpus model tagger cmudict punkt clean
 
@@ -15,12 +19,14 @@ $(MAIN_STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -e .
+	$(COMPILE)
 	touch $(MAIN_STAMP)
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	$(COMPILE)
 	touch $(STAMP) $(MAIN_STAMP)
 
 # The main job on the embedded defaults: bundled espeak voice, models/default.json.
