@@ -19,21 +19,16 @@ import argparse
 import asyncio
 import json
 import os
-import socket
 import statistics
 import subprocess
 import sys
 import tempfile
 import time
-import urllib.request
 from pathlib import Path
 
 import numpy as np
+from bench_serve import SENTENCE, _free_port, _wait_for
 
-SENTENCE = (
-    "The city council said on Tuesday that the old bridge across the river "
-    "would finally close for repairs next spring."
-)
 _now = time.perf_counter
 _SPEECH: dict[str, float] = {}
 
@@ -163,9 +158,7 @@ def main() -> None:
     parser.add_argument("--requests", type=int, default=200)
     parser.add_argument("--python", default=sys.executable, help="the server's interpreter")
     options = parser.parse_args()
-    with socket.socket() as sock:
-        sock.bind(("127.0.0.1", 0))
-        port = sock.getsockname()[1]
+    port = _free_port()
     log = Path(tempfile.mkdtemp()) / "stamps.jsonl"
     here = str(Path(__file__).resolve().parent)
     code = "import sys, bench_serve_stages as b; b.serve(sys.argv[1], sys.argv[2:])"
@@ -177,15 +170,7 @@ def main() -> None:
         [options.python, "-c", code, str(log), *argv], env=env, cwd=tempfile.gettempdir()
     )
     try:
-        deadline = time.monotonic() + 120
-        while True:
-            try:
-                urllib.request.urlopen(f"http://127.0.0.1:{port}/health", timeout=5).close()
-                break
-            except OSError:
-                if server.poll() is not None or time.monotonic() > deadline:
-                    raise SystemExit("asa serve did not start") from None
-                time.sleep(0.2)
+        _wait_for(server, port)
         rows, synthesis = asyncio.run(_client(f"ws://127.0.0.1:{port}/stream", options.requests))
     finally:
         server.terminate()
