@@ -1,9 +1,9 @@
 """children_spared: SIGINT blocked while worker processes start, and not lost."""
 
-import os
 import signal
 import subprocess
 import sys
+import textwrap
 
 import pytest
 
@@ -31,13 +31,24 @@ def test_a_process_started_inside_has_sigint_blocked_and_this_thread_not_after()
 
 
 def test_a_ctrl_c_inside_is_raised_as_the_block_ends():
-    reached = False
-    with pytest.raises(KeyboardInterrupt):
-        with children_spared():
-            os.kill(os.getpid(), signal.SIGINT)
-            reached = True
-    assert reached
-    assert signal.SIGINT not in _blocked()
+    # In a process of one thread: with others (a test's server) one of them takes the
+    # signal at once, as the docstring says, and the interrupt is raised inside the block.
+    code = textwrap.dedent(
+        """
+        import os, signal
+        from asa.interrupts import children_spared
+        reached = False
+        try:
+            with children_spared():
+                os.kill(os.getpid(), signal.SIGINT)
+                reached = True
+        except KeyboardInterrupt:
+            print("after" if reached else "inside")
+        print(signal.SIGINT in signal.pthread_sigmask(signal.SIG_BLOCK, set()))
+        """
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.stdout.split() == ["after", "False"], done.stderr
 
 
 def test_an_error_inside_still_unblocks():
