@@ -486,15 +486,9 @@ def _choice(values: list[str]) -> np.ndarray:
 
 def _optional(name: str, values: Sequence[int | None]) -> np.ndarray:
     """`` name="value"`` where a value is given, nothing (NULs) where it is None."""
-    distinct = dict.fromkeys(values)
-    if len(distinct) <= _FEW:
-        # A few distinct values (a phoneme's stress): each written once and chosen per row.
-        texts = [b"" if v is None else f' {name}="{int(v)}"'.encode("ascii") for v in distinct]
-        codes = {value: i for i, value in enumerate(distinct)}
-        index = np.fromiter(map(codes.__getitem__, values), dtype=np.intp, count=len(values))
-        return choice_chars(texts, index)
+    # One C conversion of the whole list (optional_integers): several times faster than a
+    # dict of the distinct values (a phoneme's stress) and a code looked up per row.
     numbers, missing = optional_integers(values)
-    present = ~missing
     digits = integer_chars(numbers)
     opening = f' {name}="'.encode("ascii")
     width = len(opening) + digits.shape[1] + 1
@@ -502,11 +496,8 @@ def _optional(name: str, values: Sequence[int | None]) -> np.ndarray:
     out[:, : len(opening)] = np.frombuffer(opening, dtype=np.uint8)
     out[:, len(opening) : -1] = digits
     out[:, -1] = ord('"')
-    out[~present] = 0
+    out[missing] = 0
     return out
-
-
-_FEW = 32
 
 
 def _viseme_notes(cues: list, times: dict[str, np.ndarray]) -> list:

@@ -114,26 +114,18 @@ def _texts(values: Sequence[str]) -> np.ndarray:
 
 def _integers(values: Sequence[int | None]) -> np.ndarray:
     """json's text of every integer, ``null`` for None, as padded rows."""
-    if None not in values:
-        return integer_chars(np.array(values, dtype=np.int64))
-    codes = dict.fromkeys(values)
-    if len(codes) <= _FEW:
-        # A few distinct values (a phoneme's stress): each written once and chosen per row.
-        for code, value in enumerate(codes):
-            codes[value] = code
-        index = np.fromiter(map(codes.__getitem__, values), dtype=np.intp, count=len(values))
-        return choice_chars([b"null" if v is None else b"%d" % v for v in codes], index)
+    # One C conversion of the whole list (optional_integers): several times faster than a
+    # dict of the distinct values (a phoneme's stress) and a code looked up per row.
     numbers, missing = optional_integers(values)
     chars = integer_chars(numbers)
+    if not missing.any():
+        return chars
     width = max(chars.shape[1], 4)
     out = np.zeros((len(values), width), dtype=np.uint8)
     out[:, width - chars.shape[1] :] = chars
     out[missing] = 0
     out[missing, width - 4 :] = np.frombuffer(b"null", dtype=np.uint8)
     return out
-
-
-_FEW = 32
 
 
 def _key(name: str) -> str:

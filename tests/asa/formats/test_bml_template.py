@@ -94,3 +94,13 @@ def test_writing_bml_imports_no_lxml():
         [sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd="."
     )
     assert result.stdout.strip() == "False"
+
+
+def test_optional_bml_attributes_are_written_where_a_value_is_given():
+    from asa.formats._common import table_bytes
+    from asa.formats.bml import _optional
+
+    values = [None, 0, 12, None, -3, 2**62]
+    chars = _optional("word", values)
+    lines = bytes(table_bytes([chars, b"\n"], len(values))).decode().split("\n")[:-1]
+    assert lines == ["" if v is None else f' word="{v}"' for v in values]

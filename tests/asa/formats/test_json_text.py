@@ -17,8 +17,10 @@ def test_keys_are_json_dumps_of_the_name(name):
 
 def test_strings_and_integers_are_json_of_each_value():
     texts = ["a", "é", "a", '"', "🙂", "a"]
-    ints = [None, 0, 1, None, 2, 1]  # a few distinct values: chosen from their texts
-    many = [None, *range(-40, 40)]  # many: written by the integer table
-    for chars, values in ((_texts(texts), texts), (_integers(ints), ints), (_integers(many), many)):
+    ints = [None, 0, 1, None, 2, 1]  # a phoneme's stress
+    many = [None, *range(-40, 40)]  # negative ones too
+    large = [2**62, None, -(2**53) - 1, 7]  # beyond float64's exact integers
+    cases = [(_texts(texts), texts), *((_integers(v), v) for v in (ints, many, large, [3, 10]))]
+    for chars, values in cases:
         lines = bytes(table_bytes([chars, b"\n"], len(values))).decode().split("\n")[:-1]
         assert lines == [json.dumps(v, ensure_ascii=False) for v in values]
