@@ -418,8 +418,12 @@ def _resolved(field):
     return field
 
 
-def _references(ids: list[str], times: list[float], ts: list[float]) -> np.ndarray:
-    """:func:`_reference` of every time in ``ts`` at once, as padded rows (ASCII and NULs)."""
+def _references(ids: Sequence[str] | str, times: list[float], ts: list[float]) -> np.ndarray:
+    """:func:`_reference` of every time in ``ts`` at once, as padded rows (ASCII and NULs).
+
+    ``ids`` are the sync ids, or the writer's: their prefix alone, the ids being it and the
+    sync's number (``w0``, ``w1`` ...), whose digits are then made at once.
+    """
     if not ts:
         return np.zeros((0, 0), dtype=np.uint8)
     points = rounded(np.array(ts, dtype=float), 4)
@@ -431,8 +435,13 @@ def _references(ids: list[str], times: list[float], ts: list[float]) -> np.ndarr
     digits[written == 0.0] = 0
     # "+" before an offset after the sync (before the first word one is negative: its "-").
     sign = np.where(written > 0.0, np.uint8(ord("+")), np.uint8(0))[:, None]
-    head = np.broadcast_to(np.frombuffer(b"s1:", dtype=np.uint8), (len(ts), 3))
-    names = choice_chars([i.encode("ascii") for i in ids], index)
+    if isinstance(ids, str):
+        opening = f"s1:{ids}".encode("ascii")
+        names = integer_chars(index)
+    else:
+        opening = b"s1:"
+        names = choice_chars([i.encode("ascii") for i in ids], index)
+    head = np.broadcast_to(np.frombuffer(opening, dtype=np.uint8), (len(ts), len(opening)))
     return np.concatenate([head, names, sign, digits], axis=1)
 
 
@@ -611,8 +620,8 @@ def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Nod
 
     words = script.speech.words
     tag, key, prefix = _SYNC[dialect]
-    sync_ids: list[str] = []
-    sync_times: list[float] = []
+    sync_ids = ""  # the prefix of the sync ids (their number follows) where there are words
+    sync_times = np.zeros(0)
     if words or script.speech.text or dialect != "smartbody":
         text, spans = _syncs(script)
         speech_attributes = [("id", "s1")]
@@ -665,9 +674,9 @@ def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Nod
                 ragged_chars([xmltext.checked_text(text[spans[-1][1] :]).encode("utf-8")]),
             ]
             marks = [(len(words), fields), (1, last)]
-            sync_ids += [f"{prefix}{i}" for i in range(len(words) + 1)]
+            sync_ids = prefix
             starts = [w.start for w in words] + [words[-1].end]
-            sync_times = rounded(np.array(starts, dtype=float), 4).tolist()
+            sync_times = rounded(np.array(starts, dtype=float), 4)
         # Inside text lxml indents nothing: the marks follow one another as they are.
         mixed = bool(holder.text) or any(tails) or bool(text[spans[-1][1] :] if spans else "")
         holder.run(marks, mixed=mixed)
@@ -710,7 +719,7 @@ def _times(script: Script, cues, gestures: list[Gesture]) -> dict[str, np.ndarra
 def _heads(
     gestures: list[Gesture],
     dialect: str,
-    ids: list[str],
+    ids: str,
     times: list[float],
     formatted: dict[str, np.ndarray],
 ) -> tuple:
@@ -782,7 +791,7 @@ def _heads(
 
 
 def _face_behaviours(
-    script: Script, dialect: str, sync_ids: list[str], sync_times: list[float]
+    script: Script, dialect: str, sync_ids: str, sync_times: list[float]
 ) -> Callable[[bytes], list[bytes]] | None:
     """The face gestures after the head behaviours (none without a face: same bytes).
 

@@ -59,9 +59,9 @@ from asa.formats._common import (
     merged_meta,
     number_columns,
     optional_integers,
+    ragged_chars,
     same_room,
     script_from_parts,
-    strings_chars,
     table_bytes,
 )
 from asa.script import Script
@@ -233,7 +233,7 @@ def _gestures(timeline: Timeline, times: dict[str, np.ndarray]) -> _Text:
         ],
         len(gestures),
         indent=4,
-        extra=strings_chars([e.encode("utf-8") for e in extra]) if any(extra) else None,
+        extra=ragged_chars([e.encode("utf-8") for e in extra]) if any(extra) else None,
     )
 
 
@@ -290,7 +290,8 @@ def _channels(tracks: Tracks, names: list[str]) -> list[bytes | memoryview]:
         words[n - 1 :: n] = int.from_bytes(b"\n\0", "little")
         samples = _floats(np.concatenate([tracks.channels[c] for c in members]))
         table = table_bytes([samples, separators], n * len(members))
-        view, begin = memoryview(table), 0
+        # Read-only: the table is ours alone, so a stream may keep its slices uncopied.
+        view, begin = memoryview(table).toreadonly(), 0
         for name in members:
             end = table.find(b"\n", begin)
             texts[name] = view[begin:end]

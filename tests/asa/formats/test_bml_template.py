@@ -7,6 +7,7 @@ import subprocess
 import sys
 from dataclasses import replace
 
+import numpy as np
 import pytest
 from lxml import etree
 
@@ -104,3 +105,14 @@ def test_optional_bml_attributes_are_written_where_a_value_is_given():
     chars = _optional("word", values)
     lines = bytes(table_bytes([chars, b"\n"], len(values))).decode().split("\n")[:-1]
     assert lines == ["" if v is None else f' word="{v}"' for v in values]
+
+
+def test_references_to_numbered_syncs_are_those_to_their_ids():
+    from asa.formats.bml import _references, _texts_of
+
+    rng = np.random.default_rng(17)
+    times = np.sort(np.round(rng.random(120) * 30, 4))
+    queries = np.concatenate([rng.random(200) * 32 - 1, times[:40]]).tolist()
+    ids = [f"tm{i}" for i in range(times.size)]
+    by_prefix = _texts_of(_references("tm", times.tolist(), queries))
+    assert by_prefix == _texts_of(_references(ids, times.tolist(), queries))
