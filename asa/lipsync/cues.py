@@ -101,14 +101,16 @@ def cue_table(
     code_of = {name: i for i, name in enumerate(dict.fromkeys(names))}
     shape_codes = {phone: code_of[shape] for phone, shape in shapes.items()}
     shape_names = list(code_of)
-    codes = np.array([shape_codes[p.phone] for p in phones], dtype=np.intp)
+    codes = np.fromiter((shape_codes[p.phone] for p in phones), dtype=np.intp, count=len(phones))
     firsts, lasts = _runs(codes)
     values = codes[firsts]
-    starts = np.array([p.start for p in phones])[firsts].tolist()
-    ends = np.array([p.end for p in phones])[lasts].tolist()
+    # Converted from Python lists once each (a few thousand floats cost more than the rest).
+    first_starts = np.array([p.start for p in phones], dtype=np.float64)[firsts]
+    last_ends = np.array([p.end for p in phones], dtype=np.float64)[lasts]
+    starts, ends = first_starts.tolist(), last_ends.tolist()
     n = len(starts)
     least = min_duration - 1e-9
-    durations = np.array(ends) - np.array(starts)
+    durations = last_ends - first_starts
     short = np.flatnonzero(durations < least)
     closure_code = code_of.get(closure, -1)
     kept = np.ones(n, dtype=bool)
@@ -138,8 +140,8 @@ def cue_table(
     firsts, lasts = _runs(values[index])
     return CueTable(
         [shape_names[code] for code in values[index[firsts]].tolist()],
-        np.array(starts)[index[firsts]],
-        np.array(ends)[index[lasts]],
+        np.array(starts, dtype=np.float64)[index[firsts]],
+        np.array(ends, dtype=np.float64)[index[lasts]],
     )
 
 
