@@ -291,10 +291,22 @@ def write(script: Script, stream: IO[bytes], **options: Any) -> None:
         # Strings XML cannot carry (control characters), refused as lxml refuses them
         # (huge.xmltext hands every string it does not clear to lxml).
         raise FormatError(f"cannot write BML: {error}; remove control characters") from None
-    pieces = [b"<?xml version='1.0' encoding='UTF-8'?>\n"]
+    pieces: list[bytes | memoryview] = [b"<?xml version='1.0' encoding='UTF-8'?>\n"]
     root.dump(pieces, level=0, formatted=True)
     pieces.append(b"\n")
-    stream.write(b"".join(pieces))
+    # The runs' tables (read-only views) go out as they are, the short texts between them
+    # joined: the document is not copied whole.
+    between: list[bytes] = []
+    for piece in pieces:
+        if isinstance(piece, memoryview):
+            if between:
+                stream.write(b"".join(between))
+                between = []
+            stream.write(piece)
+        else:
+            between.append(piece)
+    if between:
+        stream.write(b"".join(between))
 
 
 def _description(script: Script, cues: list, times: dict[str, np.ndarray]) -> _Node:
@@ -359,7 +371,7 @@ class _Node:
         if parts:
             self.children.append(_Run(parts, tail="" if mixed else None))
 
-    def dump(self, out: list[bytes], *, level: int, formatted: bool) -> None:
+    def dump(self, out: list[bytes | memoryview], *, level: int, formatted: bool) -> None:
         """Append the element's UTF-8 text to ``out``, as libxml2 formats it at ``level``."""
         head = f"<{self.tag}{self.attributes}"
         if not self.children and self.text is None:
@@ -393,7 +405,7 @@ class _Run:
         self.parts = parts
         self.tail = tail
 
-    def dump(self, out: list[bytes], *, between: bytes) -> None:
+    def dump(self, out: list[bytes | memoryview], *, between: bytes) -> None:
         for part in self.parts:
             if callable(part):  # elements made with our namespace's prefix
                 for item in part(_ASA):
@@ -401,7 +413,8 @@ class _Run:
             else:
                 n, fields = part
                 row = [between, *(_resolved(field) for field in fields)]
-                out.append(table_bytes(row, n))
+                # Read-only: the table is ours alone, so a stream may keep it uncopied.
+                out.append(memoryview(table_bytes(row, n)).toreadonly())
 
 
 _ASA = b"asa:"  # the prefix of our namespace, declared on <bml>
