@@ -86,6 +86,7 @@ from typing import IO, Any
 import numpy as np
 
 from asa.errors import FormatError
+from asa.formats._choices import distinct_codes
 from asa.formats._common import (
     Numbers,
     check_options,
@@ -487,9 +488,7 @@ _PREFIX = _Tag()  # where an attribute of our namespace begins: the prefix goes 
 def _escaped_texts(texts: list[str]) -> np.ndarray:
     """Padded rows of XML text pieces (lxml's escapes; the text between the words, most of
     them alike): each distinct piece escaped once."""
-    distinct = list(dict.fromkeys(texts))
-    codes = {text: i for i, text in enumerate(distinct)}
-    index = np.fromiter(map(codes.__getitem__, texts), dtype=np.intp, count=len(texts))
+    distinct, index = distinct_codes(texts)
     return choice_chars([xmltext.checked_text(t).encode("utf-8") for t in distinct], index)
 
 
@@ -500,9 +499,7 @@ def _escaped(values) -> list[bytes]:
 
 def _choice(values: list[str]) -> np.ndarray:
     """Escaped attribute texts of ``values`` as padded rows (:func:`choice_chars`)."""
-    distinct = list(dict.fromkeys(values))
-    codes = {value: i for i, value in enumerate(distinct)}
-    index = np.fromiter(map(codes.__getitem__, values), dtype=np.intp, count=len(values))
+    distinct, index = distinct_codes(values)
     return choice_chars(_escaped(distinct), index)
 
 

@@ -51,6 +51,7 @@ from typing import IO, Any
 import numpy as np
 
 from asa.errors import FormatError
+from asa.formats._choices import distinct_codes
 from asa.formats._common import (
     Numbers,
     check_options,
@@ -104,12 +105,9 @@ def _floats(values, decimals: int = 4) -> Numbers:
 
 def _texts(values: Sequence[str]) -> np.ndarray:
     """json's text (``ensure_ascii=False``) of every string, as padded rows."""
-    codes = dict.fromkeys(values)
-    for code, value in enumerate(codes):
-        codes[value] = code
-    index = np.fromiter(map(codes.__getitem__, values), dtype=np.intp, count=len(values))
+    distinct, index = distinct_codes(values)
     # json.dumps(ensure_ascii=False) writes a string as encode_basestring does (in C).
-    return choice_chars([encode_basestring(v).encode("utf-8") for v in codes], index)
+    return choice_chars([encode_basestring(v).encode("utf-8") for v in distinct], index)
 
 
 def _integers(values: Sequence[int | None]) -> np.ndarray:

@@ -24,3 +24,12 @@ def test_strings_and_integers_are_json_of_each_value():
     for chars, values in cases:
         lines = bytes(table_bytes([chars, b"\n"], len(values))).decode().split("\n")[:-1]
         assert lines == [json.dumps(v, ensure_ascii=False) for v in values]
+
+
+@pytest.mark.parametrize("values", [[], ["a"], ["b", "b"], ["x", "é", "x", "", "🙂", "é"]])
+def test_distinct_codes_give_each_value_back(values):
+    from asa.formats._choices import distinct_codes
+
+    distinct, codes = distinct_codes(values)
+    assert sorted(distinct) == sorted(set(values))
+    assert [distinct[c] for c in codes.tolist()] == values
