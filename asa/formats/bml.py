@@ -492,6 +492,26 @@ def _escaped_texts(texts: list[str]) -> np.ndarray:
     return choice_chars([xmltext.checked_text(t).encode("utf-8") for t in distinct], index)
 
 
+def _text_pieces(text: str, begins: np.ndarray, ends: np.ndarray) -> np.ndarray:
+    """Padded rows of ``text[b:e]`` for every (b, e), escaped as lxml escapes text (the text
+    has passed :func:`xmltext.check_text`).
+
+    Gathered at once from the text's bytes where it is ASCII with nothing to escape (the
+    common text: each piece is then its bytes); otherwise each distinct piece is escaped.
+    """
+    lengths = ends - begins
+    width = int(lengths.max(initial=0))
+    if not width:
+        return np.zeros((begins.size, 0), dtype=np.uint8)
+    if text.isascii() and xmltext.checked_text(text) == text:
+        data = np.frombuffer(text.encode("ascii"), dtype=np.uint8)
+        columns = np.arange(width)
+        rows = data[np.minimum(begins[:, None] + columns, data.size - 1)]
+        rows[columns >= lengths[:, None]] = 0
+        return rows
+    return _escaped_texts([text[b:e] for b, e in zip(begins.tolist(), ends.tolist(), strict=True)])
+
+
 def _escaped(values) -> list[bytes]:
     """Attribute values as lxml writes them in a UTF-8 file (escapes and all)."""
     return [xmltext.attribute(value).encode("utf-8") for value in values]
@@ -646,16 +666,14 @@ def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Nod
         xmltext.check_text(text)  # every piece of text below is part of it
         holder.text = xmltext.checked_text(text[: spans[0][0]] if spans else text)
         marks: list = []
-        tails: list[str] = []
+        tails = np.zeros((0, 0), dtype=np.uint8)
         if words:
-            # A sync before every word (a table: one row per word), then one after the last.
-            ends = [span_end for _, span_end in spans]
-            followings = [start for start, _ in spans[1:]] + [ends[-1]]
-            tails = [
-                text[start:following]
-                for (start, _), following in zip(spans, followings, strict=True)
-            ]
-            lengths = np.array(ends) - np.array([start for start, _ in spans])
+            # A sync before every word (a table: one row per word), then one after the last;
+            # after each sync its word and the text up to the next word.
+            begins = np.array([start for start, _ in spans], dtype=np.int64)
+            ends = np.array([end for _, end in spans], dtype=np.int64)
+            tails = _text_pieces(text, begins, np.append(begins[1:], ends[-1]))
+            lengths = ends - begins
             opening = f'<{tag} {key}="{prefix}'.encode("ascii")
             fields = [
                 opening,
@@ -673,7 +691,7 @@ def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Nod
                 b'length="',
                 integer_chars(lengths),
                 b'"/>',
-                _escaped_texts(tails),
+                tails,
             ]
             last = [
                 f'<{tag} {key}="{prefix}{len(words)}" '.encode("ascii"),
@@ -688,7 +706,9 @@ def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Nod
             starts = [w.start for w in words] + [words[-1].end]
             sync_times = rounded(np.array(starts, dtype=float), 4)
         # Inside text lxml indents nothing: the marks follow one another as they are.
-        mixed = bool(holder.text) or any(tails) or bool(text[spans[-1][1] :] if spans else "")
+        mixed = (
+            bool(holder.text) or bool(tails.any()) or bool(text[spans[-1][1] :] if spans else "")
+        )
         holder.run(marks, mixed=mixed)
         if dialect != "smartbody":
             # Greta skips a <description> inside the speech; the text around it stays.

@@ -116,3 +116,18 @@ def test_references_to_numbered_syncs_are_those_to_their_ids():
     ids = [f"tm{i}" for i in range(times.size)]
     by_prefix = _texts_of(_references("tm", times.tolist(), queries))
     assert by_prefix == _texts_of(_references(ids, times.tolist(), queries))
+
+
+@pytest.mark.parametrize(
+    "text", ["Hello there, world.", "A & b <c> d.", "Café au lait, s'il vous plaît."]
+)
+def test_text_pieces_are_the_escaped_slices_of_the_text(text):
+    from asa.formats._common import table_bytes
+    from asa.formats.bml import _text_pieces
+    from huge import xmltext
+
+    begins = np.array([0, 2, 6, 6, len(text) - 1])
+    ends = np.array([2, 6, 6, len(text), len(text)])
+    rows = _text_pieces(text, begins, ends)
+    lines = bytes(table_bytes([rows, b"\n"], len(begins))).decode().split("\n")[:-1]
+    assert lines == [xmltext.text(text[b:e]) for b, e in zip(begins, ends, strict=True)]
