@@ -459,6 +459,17 @@ def _references(ids: Sequence[str] | str, times: list[float], ts: list[float]) -
     return np.concatenate([head, names, sign, digits], axis=1)
 
 
+def _stacked(columns: list[np.ndarray]) -> np.ndarray:
+    """Padded rows of several columns one after the other (NULs in front of the narrower)."""
+    width = max(column.shape[1] for column in columns)
+    out = np.zeros((sum(column.shape[0] for column in columns), width), dtype=np.uint8)
+    begin = 0
+    for column in columns:
+        out[begin : begin + column.shape[0], width - column.shape[1] :] = column
+        begin += column.shape[0]
+    return out
+
+
 def _texts_of(rows: np.ndarray) -> list[str]:
     """The ASCII texts of padded rows (their NULs dropped)."""
     n = rows.shape[0]
@@ -821,7 +832,7 @@ def _heads(
 
 
 def _face_behaviours(
-    script: Script, dialect: str, sync_ids: str, sync_times: list[float]
+    script: Script, dialect: str, sync_ids: str, sync_times: np.ndarray
 ) -> Callable[[bytes], list[bytes]] | None:
     """The face gestures after the head behaviours (none without a face: same bytes).
 
@@ -832,25 +843,21 @@ def _face_behaviours(
     if not gestures:
         return None
 
-    def texts(values, decimals: int) -> list[str]:
-        return _texts_of(number_chars(np.array(values, dtype=float), decimals))
-
-    amplitude = texts([g.amplitude for g in gestures], 3)
     n = len(gestures)
-    moments = texts(
-        [g.start for g in gestures] + [g.peak for g in gestures] + [g.end for g in gestures], 4
+    amplitudes = np.array([g.amplitude for g in gestures], dtype=float)
+    moments = np.array(
+        [g.start for g in gestures] + [g.peak for g in gestures] + [g.end for g in gestures],
+        dtype=float,
     )
-    starts, peaks, ends = moments[:n], moments[n : 2 * n], moments[2 * n :]
-    angles = texts([g.amplitude for g in gestures], 1)
-    # Rounded from the amplitude as written, so a file read back writes the same bytes.
-    amounts = texts([float(a) for a in amplitude], 2)
+    # The values as written (rounded() is float() of a number's text), so a file read back
+    # writes the same bytes: a gaze's span and hold, and the amount from the amplitude.
+    written = rounded(amplitudes, 3)
+    spans = rounded(moments[:n], 4).tolist(), rounded(moments[2 * n :], 4).tolist()
     # Every element's (attribute, time) points, their references made at once below.
     points: list[list[tuple[str, float]]] = []
-    for gesture, start, end, written in zip(gestures, starts, ends, amplitude, strict=True):
+    for gesture, begin, finish, amplitude in zip(gestures, *spans, written.tolist(), strict=True):
         if gesture.kind == "gaze" and dialect != "smartbody":
-            # From the values as written, so a file read back writes the same bytes.
-            begin, finish = float(start), float(end)
-            hold = float(num(saccade_duration(float(written), duration=finish - begin), 4))
+            hold = float(num(saccade_duration(amplitude, duration=finish - begin), 4))
             points.append(
                 [
                     ("start", begin),
@@ -867,9 +874,29 @@ def _face_behaviours(
             )
     times = [t for element in points for _, t in element]
     if sync_ids:
-        references = iter(_texts_of(_references(sync_ids, sync_times, times)))
+        timing = _references(sync_ids, sync_times, times)
     else:
-        references = iter(texts(times, 4))
+        timing = number_chars(np.array(times, dtype=float), 4)
+    # Every text at once: one table of the padded rows of all of them.
+    texts = _texts_of(
+        _stacked(
+            [
+                number_chars(amplitudes, 3),
+                number_chars(moments, 4),
+                number_chars(amplitudes, 1),
+                number_chars(written, 2),
+                timing,
+            ]
+        )
+    )
+    amplitude, starts, peaks, ends = (
+        texts[:n],
+        texts[n : 2 * n],
+        texts[2 * n : 3 * n],
+        texts[3 * n : 4 * n],
+    )
+    angles, amounts = texts[4 * n : 5 * n], texts[5 * n : 6 * n]
+    references = iter(texts[6 * n :])
     at = [{name: next(references) for name, _ in element} for element in points]
     escape = _Escapes()
 
