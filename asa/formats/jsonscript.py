@@ -165,8 +165,8 @@ def _words(speech: Speech, times: dict[str, np.ndarray]) -> _Text:
     return _object_list(
         [
             ("text", _texts(text)),
-            ("char_start", _integers([int(v) for v in char_start])),
-            ("char_end", _integers([int(v) for v in char_end])),
+            ("char_start", _integers(char_start)),
+            ("char_end", _integers(char_end)),
             ("start", times["word start"]),
             ("end", times["word end"]),
         ],
