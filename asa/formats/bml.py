@@ -231,12 +231,13 @@ def _lexeme(gesture: Gesture, dialect: str) -> str:
     return _LEXEMES[dialect][_dominant(gesture)]
 
 
-def _amount(gesture: Gesture, dialect: str) -> str:
+def _amount(gesture: Gesture, dialect: str) -> float:
+    """The ``amount`` of a head behaviour (written with 2 decimals)."""
     if dialect != "smartbody":
-        return num(min(1.0, gesture.amplitude / FULL_AMOUNT), 2)
+        return min(1.0, gesture.amplitude / FULL_AMOUNT)
     channel = _dominant(gesture)
     signed = SMARTBODY_SIGN[channel] * gesture.weights[channel] * gesture.amplitude
-    return num(max(-1.0, min(1.0, signed / SMARTBODY_FULL[channel])), 2)
+    return max(-1.0, min(1.0, signed / SMARTBODY_FULL[channel]))
 
 
 def _syncs(script: Script) -> tuple[str, list[tuple[int, int]] | None]:
@@ -777,9 +778,6 @@ def _heads(
     else:
         references = number_chars(np.array(points, dtype=float), 4)
 
-    def texts(values: list[str]) -> np.ndarray:
-        return ragged_chars([v.encode("ascii") for v in values])
-
     lexeme = "type" if dialect == "smartbody" else "lexeme"
     fields: list = [
         b'<head id="h',
@@ -793,7 +791,7 @@ def _heads(
         b'" end="',
         references[2 * n :],
         b'" amount="',
-        texts([_amount(g, dialect) for g in gestures]),
+        Numbers(np.array([_amount(g, dialect) for g in gestures], dtype=float), 2),
     ]
     cycles = np.array([g.cycles for g in gestures], dtype=np.int64)
     if dialect == "smartbody":
