@@ -86,6 +86,7 @@ from typing import IO, Any
 import numpy as np
 
 from asa.errors import FormatError
+from asa.formats._choices import distinct_codes
 from asa.formats._common import (
     Numbers,
     check_options,
@@ -230,12 +231,13 @@ def _lexeme(gesture: Gesture, dialect: str) -> str:
     return _LEXEMES[dialect][_dominant(gesture)]
 
 
-def _amount(gesture: Gesture, dialect: str) -> str:
+def _amount(gesture: Gesture, dialect: str) -> float:
+    """The ``amount`` of a head behaviour (written with 2 decimals)."""
     if dialect != "smartbody":
-        return num(min(1.0, gesture.amplitude / FULL_AMOUNT), 2)
+        return min(1.0, gesture.amplitude / FULL_AMOUNT)
     channel = _dominant(gesture)
     signed = SMARTBODY_SIGN[channel] * gesture.weights[channel] * gesture.amplitude
-    return num(max(-1.0, min(1.0, signed / SMARTBODY_FULL[channel])), 2)
+    return max(-1.0, min(1.0, signed / SMARTBODY_FULL[channel]))
 
 
 def _syncs(script: Script) -> tuple[str, list[tuple[int, int]] | None]:
@@ -291,10 +293,22 @@ def write(script: Script, stream: IO[bytes], **options: Any) -> None:
         # Strings XML cannot carry (control characters), refused as lxml refuses them
         # (huge.xmltext hands every string it does not clear to lxml).
         raise FormatError(f"cannot write BML: {error}; remove control characters") from None
-    pieces = [b"<?xml version='1.0' encoding='UTF-8'?>\n"]
+    pieces: list[bytes | memoryview] = [b"<?xml version='1.0' encoding='UTF-8'?>\n"]
     root.dump(pieces, level=0, formatted=True)
     pieces.append(b"\n")
-    stream.write(b"".join(pieces))
+    # The runs' tables (read-only views) go out as they are, the short texts between them
+    # joined: the document is not copied whole.
+    between: list[bytes] = []
+    for piece in pieces:
+        if isinstance(piece, memoryview):
+            if between:
+                stream.write(b"".join(between))
+                between = []
+            stream.write(piece)
+        else:
+            between.append(piece)
+    if between:
+        stream.write(b"".join(between))
 
 
 def _description(script: Script, cues: list, times: dict[str, np.ndarray]) -> _Node:
@@ -359,7 +373,7 @@ class _Node:
         if parts:
             self.children.append(_Run(parts, tail="" if mixed else None))
 
-    def dump(self, out: list[bytes], *, level: int, formatted: bool) -> None:
+    def dump(self, out: list[bytes | memoryview], *, level: int, formatted: bool) -> None:
         """Append the element's UTF-8 text to ``out``, as libxml2 formats it at ``level``."""
         head = f"<{self.tag}{self.attributes}"
         if not self.children and self.text is None:
@@ -393,7 +407,7 @@ class _Run:
         self.parts = parts
         self.tail = tail
 
-    def dump(self, out: list[bytes], *, between: bytes) -> None:
+    def dump(self, out: list[bytes | memoryview], *, between: bytes) -> None:
         for part in self.parts:
             if callable(part):  # elements made with our namespace's prefix
                 for item in part(_ASA):
@@ -401,7 +415,8 @@ class _Run:
             else:
                 n, fields = part
                 row = [between, *(_resolved(field) for field in fields)]
-                out.append(table_bytes(row, n))
+                # Read-only: the table is ours alone, so a stream may keep it uncopied.
+                out.append(memoryview(table_bytes(row, n)).toreadonly())
 
 
 _ASA = b"asa:"  # the prefix of our namespace, declared on <bml>
@@ -418,8 +433,12 @@ def _resolved(field):
     return field
 
 
-def _references(ids: list[str], times: list[float], ts: list[float]) -> np.ndarray:
-    """:func:`_reference` of every time in ``ts`` at once, as padded rows (ASCII and NULs)."""
+def _references(ids: Sequence[str] | str, times: list[float], ts: list[float]) -> np.ndarray:
+    """:func:`_reference` of every time in ``ts`` at once, as padded rows (ASCII and NULs).
+
+    ``ids`` are the sync ids, or the writer's: their prefix alone, the ids being it and the
+    sync's number (``w0``, ``w1`` ...), whose digits are then made at once.
+    """
     if not ts:
         return np.zeros((0, 0), dtype=np.uint8)
     points = rounded(np.array(ts, dtype=float), 4)
@@ -431,9 +450,25 @@ def _references(ids: list[str], times: list[float], ts: list[float]) -> np.ndarr
     digits[written == 0.0] = 0
     # "+" before an offset after the sync (before the first word one is negative: its "-").
     sign = np.where(written > 0.0, np.uint8(ord("+")), np.uint8(0))[:, None]
-    head = np.broadcast_to(np.frombuffer(b"s1:", dtype=np.uint8), (len(ts), 3))
-    names = choice_chars([i.encode("ascii") for i in ids], index)
+    if isinstance(ids, str):
+        opening = f"s1:{ids}".encode("ascii")
+        names = integer_chars(index)
+    else:
+        opening = b"s1:"
+        names = choice_chars([i.encode("ascii") for i in ids], index)
+    head = np.broadcast_to(np.frombuffer(opening, dtype=np.uint8), (len(ts), len(opening)))
     return np.concatenate([head, names, sign, digits], axis=1)
+
+
+def _stacked(columns: list[np.ndarray]) -> np.ndarray:
+    """Padded rows of several columns one after the other (NULs in front of the narrower)."""
+    width = max(column.shape[1] for column in columns)
+    out = np.zeros((sum(column.shape[0] for column in columns), width), dtype=np.uint8)
+    begin = 0
+    for column in columns:
+        out[begin : begin + column.shape[0], width - column.shape[1] :] = column
+        begin += column.shape[0]
+    return out
 
 
 def _texts_of(rows: np.ndarray) -> list[str]:
@@ -465,10 +500,28 @@ _PREFIX = _Tag()  # where an attribute of our namespace begins: the prefix goes 
 def _escaped_texts(texts: list[str]) -> np.ndarray:
     """Padded rows of XML text pieces (lxml's escapes; the text between the words, most of
     them alike): each distinct piece escaped once."""
-    distinct = list(dict.fromkeys(texts))
-    codes = {text: i for i, text in enumerate(distinct)}
-    index = np.fromiter(map(codes.__getitem__, texts), dtype=np.intp, count=len(texts))
+    distinct, index = distinct_codes(texts)
     return choice_chars([xmltext.checked_text(t).encode("utf-8") for t in distinct], index)
+
+
+def _text_pieces(text: str, begins: np.ndarray, ends: np.ndarray) -> np.ndarray:
+    """Padded rows of ``text[b:e]`` for every (b, e), escaped as lxml escapes text (the text
+    has passed :func:`xmltext.check_text`).
+
+    Gathered at once from the text's bytes where it is ASCII with nothing to escape (the
+    common text: each piece is then its bytes); otherwise each distinct piece is escaped.
+    """
+    lengths = ends - begins
+    width = int(lengths.max(initial=0))
+    if not width:
+        return np.zeros((begins.size, 0), dtype=np.uint8)
+    if text.isascii() and xmltext.checked_text(text) == text:
+        data = np.frombuffer(text.encode("ascii"), dtype=np.uint8)
+        columns = np.arange(width)
+        rows = data[np.minimum(begins[:, None] + columns, data.size - 1)]
+        rows[columns >= lengths[:, None]] = 0
+        return rows
+    return _escaped_texts([text[b:e] for b, e in zip(begins.tolist(), ends.tolist(), strict=True)])
 
 
 def _escaped(values) -> list[bytes]:
@@ -478,23 +531,15 @@ def _escaped(values) -> list[bytes]:
 
 def _choice(values: list[str]) -> np.ndarray:
     """Escaped attribute texts of ``values`` as padded rows (:func:`choice_chars`)."""
-    distinct = list(dict.fromkeys(values))
-    codes = {value: i for i, value in enumerate(distinct)}
-    index = np.fromiter(map(codes.__getitem__, values), dtype=np.intp, count=len(values))
+    distinct, index = distinct_codes(values)
     return choice_chars(_escaped(distinct), index)
 
 
 def _optional(name: str, values: Sequence[int | None]) -> np.ndarray:
     """`` name="value"`` where a value is given, nothing (NULs) where it is None."""
-    distinct = dict.fromkeys(values)
-    if len(distinct) <= _FEW:
-        # A few distinct values (a phoneme's stress): each written once and chosen per row.
-        texts = [b"" if v is None else f' {name}="{int(v)}"'.encode("ascii") for v in distinct]
-        codes = {value: i for i, value in enumerate(distinct)}
-        index = np.fromiter(map(codes.__getitem__, values), dtype=np.intp, count=len(values))
-        return choice_chars(texts, index)
+    # One C conversion of the whole list (optional_integers): several times faster than a
+    # dict of the distinct values (a phoneme's stress) and a code looked up per row.
     numbers, missing = optional_integers(values)
-    present = ~missing
     digits = integer_chars(numbers)
     opening = f' {name}="'.encode("ascii")
     width = len(opening) + digits.shape[1] + 1
@@ -502,11 +547,8 @@ def _optional(name: str, values: Sequence[int | None]) -> np.ndarray:
     out[:, : len(opening)] = np.frombuffer(opening, dtype=np.uint8)
     out[:, len(opening) : -1] = digits
     out[:, -1] = ord('"')
-    out[~present] = 0
+    out[missing] = 0
     return out
-
-
-_FEW = 32
 
 
 def _viseme_notes(cues: list, times: dict[str, np.ndarray]) -> list:
@@ -620,8 +662,8 @@ def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Nod
 
     words = script.speech.words
     tag, key, prefix = _SYNC[dialect]
-    sync_ids: list[str] = []
-    sync_times: list[float] = []
+    sync_ids = ""  # the prefix of the sync ids (their number follows) where there are words
+    sync_times = np.zeros(0)
     if words or script.speech.text or dialect != "smartbody":
         text, spans = _syncs(script)
         speech_attributes = [("id", "s1")]
@@ -636,16 +678,14 @@ def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Nod
         xmltext.check_text(text)  # every piece of text below is part of it
         holder.text = xmltext.checked_text(text[: spans[0][0]] if spans else text)
         marks: list = []
-        tails: list[str] = []
+        tails = np.zeros((0, 0), dtype=np.uint8)
         if words:
-            # A sync before every word (a table: one row per word), then one after the last.
-            ends = [span_end for _, span_end in spans]
-            followings = [start for start, _ in spans[1:]] + [ends[-1]]
-            tails = [
-                text[start:following]
-                for (start, _), following in zip(spans, followings, strict=True)
-            ]
-            lengths = np.array(ends) - np.array([start for start, _ in spans])
+            # A sync before every word (a table: one row per word), then one after the last;
+            # after each sync its word and the text up to the next word.
+            begins = np.array([start for start, _ in spans], dtype=np.int64)
+            ends = np.array([end for _, end in spans], dtype=np.int64)
+            tails = _text_pieces(text, begins, np.append(begins[1:], ends[-1]))
+            lengths = ends - begins
             opening = f'<{tag} {key}="{prefix}'.encode("ascii")
             fields = [
                 opening,
@@ -663,7 +703,7 @@ def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Nod
                 b'length="',
                 integer_chars(lengths),
                 b'"/>',
-                _escaped_texts(tails),
+                tails,
             ]
             last = [
                 f'<{tag} {key}="{prefix}{len(words)}" '.encode("ascii"),
@@ -674,11 +714,13 @@ def _tree(script: Script, dialect: str, character: str, ref: str | None) -> _Nod
                 ragged_chars([xmltext.checked_text(text[spans[-1][1] :]).encode("utf-8")]),
             ]
             marks = [(len(words), fields), (1, last)]
-            sync_ids += [f"{prefix}{i}" for i in range(len(words) + 1)]
+            sync_ids = prefix
             starts = [w.start for w in words] + [words[-1].end]
-            sync_times = rounded(np.array(starts, dtype=float), 4).tolist()
+            sync_times = rounded(np.array(starts, dtype=float), 4)
         # Inside text lxml indents nothing: the marks follow one another as they are.
-        mixed = bool(holder.text) or any(tails) or bool(text[spans[-1][1] :] if spans else "")
+        mixed = (
+            bool(holder.text) or bool(tails.any()) or bool(text[spans[-1][1] :] if spans else "")
+        )
         holder.run(marks, mixed=mixed)
         if dialect != "smartbody":
             # Greta skips a <description> inside the speech; the text around it stays.
@@ -719,7 +761,7 @@ def _times(script: Script, cues, gestures: list[Gesture]) -> dict[str, np.ndarra
 def _heads(
     gestures: list[Gesture],
     dialect: str,
-    ids: list[str],
+    ids: str,
     times: list[float],
     formatted: dict[str, np.ndarray],
 ) -> tuple:
@@ -736,9 +778,6 @@ def _heads(
     else:
         references = number_chars(np.array(points, dtype=float), 4)
 
-    def texts(values: list[str]) -> np.ndarray:
-        return ragged_chars([v.encode("ascii") for v in values])
-
     lexeme = "type" if dialect == "smartbody" else "lexeme"
     fields: list = [
         b'<head id="h',
@@ -752,7 +791,7 @@ def _heads(
         b'" end="',
         references[2 * n :],
         b'" amount="',
-        texts([_amount(g, dialect) for g in gestures]),
+        Numbers(np.array([_amount(g, dialect) for g in gestures], dtype=float), 2),
     ]
     cycles = np.array([g.cycles for g in gestures], dtype=np.int64)
     if dialect == "smartbody":
@@ -791,7 +830,7 @@ def _heads(
 
 
 def _face_behaviours(
-    script: Script, dialect: str, sync_ids: list[str], sync_times: list[float]
+    script: Script, dialect: str, sync_ids: str, sync_times: np.ndarray
 ) -> Callable[[bytes], list[bytes]] | None:
     """The face gestures after the head behaviours (none without a face: same bytes).
 
@@ -802,25 +841,21 @@ def _face_behaviours(
     if not gestures:
         return None
 
-    def texts(values, decimals: int) -> list[str]:
-        return _texts_of(number_chars(np.array(values, dtype=float), decimals))
-
-    amplitude = texts([g.amplitude for g in gestures], 3)
     n = len(gestures)
-    moments = texts(
-        [g.start for g in gestures] + [g.peak for g in gestures] + [g.end for g in gestures], 4
+    amplitudes = np.array([g.amplitude for g in gestures], dtype=float)
+    moments = np.array(
+        [g.start for g in gestures] + [g.peak for g in gestures] + [g.end for g in gestures],
+        dtype=float,
     )
-    starts, peaks, ends = moments[:n], moments[n : 2 * n], moments[2 * n :]
-    angles = texts([g.amplitude for g in gestures], 1)
-    # Rounded from the amplitude as written, so a file read back writes the same bytes.
-    amounts = texts([float(a) for a in amplitude], 2)
+    # The values as written (rounded() is float() of a number's text), so a file read back
+    # writes the same bytes: a gaze's span and hold, and the amount from the amplitude.
+    written = rounded(amplitudes, 3)
+    spans = rounded(moments[:n], 4).tolist(), rounded(moments[2 * n :], 4).tolist()
     # Every element's (attribute, time) points, their references made at once below.
     points: list[list[tuple[str, float]]] = []
-    for gesture, start, end, written in zip(gestures, starts, ends, amplitude, strict=True):
+    for gesture, begin, finish, amplitude in zip(gestures, *spans, written.tolist(), strict=True):
         if gesture.kind == "gaze" and dialect != "smartbody":
-            # From the values as written, so a file read back writes the same bytes.
-            begin, finish = float(start), float(end)
-            hold = float(num(saccade_duration(float(written), duration=finish - begin), 4))
+            hold = float(num(saccade_duration(amplitude, duration=finish - begin), 4))
             points.append(
                 [
                     ("start", begin),
@@ -837,9 +872,29 @@ def _face_behaviours(
             )
     times = [t for element in points for _, t in element]
     if sync_ids:
-        references = iter(_texts_of(_references(sync_ids, sync_times, times)))
+        timing = _references(sync_ids, sync_times, times)
     else:
-        references = iter(texts(times, 4))
+        timing = number_chars(np.array(times, dtype=float), 4)
+    # Every text at once: one table of the padded rows of all of them.
+    texts = _texts_of(
+        _stacked(
+            [
+                number_chars(amplitudes, 3),
+                number_chars(moments, 4),
+                number_chars(amplitudes, 1),
+                number_chars(written, 2),
+                timing,
+            ]
+        )
+    )
+    amplitude, starts, peaks, ends = (
+        texts[:n],
+        texts[n : 2 * n],
+        texts[2 * n : 3 * n],
+        texts[3 * n : 4 * n],
+    )
+    angles, amounts = texts[4 * n : 5 * n], texts[5 * n : 6 * n]
+    references = iter(texts[6 * n :])
     at = [{name: next(references) for name, _ in element} for element in points]
     escape = _Escapes()
 

@@ -51,6 +51,7 @@ from typing import IO, Any
 import numpy as np
 
 from asa.errors import FormatError
+from asa.formats._choices import distinct_codes
 from asa.formats._common import (
     Numbers,
     check_options,
@@ -59,9 +60,9 @@ from asa.formats._common import (
     merged_meta,
     number_columns,
     optional_integers,
+    ragged_chars,
     same_room,
     script_from_parts,
-    strings_chars,
     table_bytes,
 )
 from asa.script import Script
@@ -104,36 +105,25 @@ def _floats(values, decimals: int = 4) -> Numbers:
 
 def _texts(values: Sequence[str]) -> np.ndarray:
     """json's text (``ensure_ascii=False``) of every string, as padded rows."""
-    codes = dict.fromkeys(values)
-    for code, value in enumerate(codes):
-        codes[value] = code
-    index = np.fromiter(map(codes.__getitem__, values), dtype=np.intp, count=len(values))
+    distinct, index = distinct_codes(values)
     # json.dumps(ensure_ascii=False) writes a string as encode_basestring does (in C).
-    return choice_chars([encode_basestring(v).encode("utf-8") for v in codes], index)
+    return choice_chars([encode_basestring(v).encode("utf-8") for v in distinct], index)
 
 
 def _integers(values: Sequence[int | None]) -> np.ndarray:
     """json's text of every integer, ``null`` for None, as padded rows."""
-    if None not in values:
-        return integer_chars(np.array(values, dtype=np.int64))
-    codes = dict.fromkeys(values)
-    if len(codes) <= _FEW:
-        # A few distinct values (a phoneme's stress): each written once and chosen per row.
-        for code, value in enumerate(codes):
-            codes[value] = code
-        index = np.fromiter(map(codes.__getitem__, values), dtype=np.intp, count=len(values))
-        return choice_chars([b"null" if v is None else b"%d" % v for v in codes], index)
+    # One C conversion of the whole list (optional_integers): several times faster than a
+    # dict of the distinct values (a phoneme's stress) and a code looked up per row.
     numbers, missing = optional_integers(values)
     chars = integer_chars(numbers)
+    if not missing.any():
+        return chars
     width = max(chars.shape[1], 4)
     out = np.zeros((len(values), width), dtype=np.uint8)
     out[:, width - chars.shape[1] :] = chars
     out[missing] = 0
     out[missing, width - 4 :] = np.frombuffer(b"null", dtype=np.uint8)
     return out
-
-
-_FEW = 32
 
 
 def _key(name: str) -> str:
@@ -175,8 +165,8 @@ def _words(speech: Speech, times: dict[str, np.ndarray]) -> _Text:
     return _object_list(
         [
             ("text", _texts(text)),
-            ("char_start", _integers([int(v) for v in char_start])),
-            ("char_end", _integers([int(v) for v in char_end])),
+            ("char_start", _integers(char_start)),
+            ("char_end", _integers(char_end)),
             ("start", times["word start"]),
             ("end", times["word end"]),
         ],
@@ -241,7 +231,7 @@ def _gestures(timeline: Timeline, times: dict[str, np.ndarray]) -> _Text:
         ],
         len(gestures),
         indent=4,
-        extra=strings_chars([e.encode("utf-8") for e in extra]) if any(extra) else None,
+        extra=ragged_chars([e.encode("utf-8") for e in extra]) if any(extra) else None,
     )
 
 
@@ -298,7 +288,8 @@ def _channels(tracks: Tracks, names: list[str]) -> list[bytes | memoryview]:
         words[n - 1 :: n] = int.from_bytes(b"\n\0", "little")
         samples = _floats(np.concatenate([tracks.channels[c] for c in members]))
         table = table_bytes([samples, separators], n * len(members))
-        view, begin = memoryview(table), 0
+        # Read-only: the table is ours alone, so a stream may keep its slices uncopied.
+        view, begin = memoryview(table).toreadonly(), 0
         for name in members:
             end = table.find(b"\n", begin)
             texts[name] = view[begin:end]

@@ -7,6 +7,7 @@ import subprocess
 import sys
 from dataclasses import replace
 
+import numpy as np
 import pytest
 from lxml import etree
 
@@ -94,3 +95,39 @@ def test_writing_bml_imports_no_lxml():
         [sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd="."
     )
     assert result.stdout.strip() == "False"
+
+
+def test_optional_bml_attributes_are_written_where_a_value_is_given():
+    from asa.formats._common import table_bytes
+    from asa.formats.bml import _optional
+
+    values = [None, 0, 12, None, -3, 2**62]
+    chars = _optional("word", values)
+    lines = bytes(table_bytes([chars, b"\n"], len(values))).decode().split("\n")[:-1]
+    assert lines == ["" if v is None else f' word="{v}"' for v in values]
+
+
+def test_references_to_numbered_syncs_are_those_to_their_ids():
+    from asa.formats.bml import _references, _texts_of
+
+    rng = np.random.default_rng(17)
+    times = np.sort(np.round(rng.random(120) * 30, 4))
+    queries = np.concatenate([rng.random(200) * 32 - 1, times[:40]]).tolist()
+    ids = [f"tm{i}" for i in range(times.size)]
+    by_prefix = _texts_of(_references("tm", times.tolist(), queries))
+    assert by_prefix == _texts_of(_references(ids, times.tolist(), queries))
+
+
+@pytest.mark.parametrize(
+    "text", ["Hello there, world.", "A & b <c> d.", "Café au lait, s'il vous plaît."]
+)
+def test_text_pieces_are_the_escaped_slices_of_the_text(text):
+    from asa.formats._common import table_bytes
+    from asa.formats.bml import _text_pieces
+    from huge import xmltext
+
+    begins = np.array([0, 2, 6, 6, len(text) - 1])
+    ends = np.array([2, 6, 6, len(text), len(text)])
+    rows = _text_pieces(text, begins, ends)
+    lines = bytes(table_bytes([rows, b"\n"], len(begins))).decode().split("\n")[:-1]
+    assert lines == [xmltext.text(text[b:e]) for b, e in zip(begins, ends, strict=True)]
