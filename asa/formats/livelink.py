@@ -23,11 +23,16 @@ and ``gaze_pitch`` in radians with the head's signs; eye roll stays 0.
   (head and eyes) in nine bytes whatever its sign (below 10 radians), six decimals and, after
   those of a number that is not negative, a padding ``0`` (``-0.040386``, ``0.0403860``;
   :func:`angle_text`). The precision is six decimals for both; the fixed width lets a take
-  go out without a pass that deletes padding (0.2 ms of every megabyte of the take). Unreal's
-  importer of these takes (``ULiveLinkFaceImporterFactory::FactoryCreateText``, the
-  LiveLinkFaceImporter plugin) splits each line at the commas and reads every value with
-  ``FCString::Atof``, which, as C's ``atof``, takes any number of decimals; the app itself
-  writes its values with as many digits as each needs.
+  go out without a pass that deletes padding (0.2 ms of every megabyte of the take). A
+  column that nothing moves in the take (a shape no channel drives, the eyes' roll, the
+  face's columns without the face layer) is ``0.0`` on every row, weight or angle: a third
+  less text for a head-and-face take than ``0.000000``, the same value to any reader.
+  Unreal's importer of these takes (``ULiveLinkFaceImporterFactory::FactoryCreateText``,
+  the LiveLinkFaceImporter plugin) splits each line at the commas and reads every value
+  with ``FCString::Atof``, which, as C's ``atof``, takes any number of decimals. The app
+  itself writes ten decimals, zeros included (``0.0000000000``, ``-0.1475610286``: takes
+  recorded with it in github.com/alexdjulin/LiveLinkFace-CSV-Retarget-For-Motionbuilder,
+  ``anim/S07-001.csv``); our six decimals and short zeros read as the same kind of numbers.
 - Head rotations are in radians (ARKit gives the face anchor's rotation in radians; readers
   such as importers of these takes treat them as radians). Signs follow our convention
   (:mod:`huge.gestures`): yaw positive = to the speaker's left, pitch positive = nose up,
@@ -206,7 +211,7 @@ def _timecode_fields(frames: np.ndarray, *, fps: float) -> list[np.ndarray | byt
     ]
 
 
-_ZERO = b"0.000000"
+_ZERO = b"0.0"
 _RADIANS = math.pi / 180.0  # the constant math.radians multiplies by
 
 
@@ -310,13 +315,9 @@ def angle_text(radians: float) -> str:
     return text if text.startswith("-") else text + "0"
 
 
-#: The text of each column where nothing moves it: an angle is written as angle_text writes it.
-_ZEROS = {
-    name: angle_text(0.0).encode("ascii")
-    if name in EYE_COLUMNS or name in dict(HEAD_COLUMNS)
-    else _ZERO
-    for name in HEADER[2:]
-}
+#: The text of each column where nothing moves it, weight or angle: the shortest text of
+#: 0 as a float (Unreal's importer reads it with FCString::Atof as any other value).
+_ZEROS = dict.fromkeys(HEADER[2:], _ZERO)
 
 
 class _Take:

@@ -97,11 +97,11 @@ def test_livelink_face_columns_in_the_apps_order(face_script):
     gaze = max(rows, key=lambda r: float(r["LeftEyeYaw"]))
     assert float(gaze["LeftEyeYaw"]) == pytest.approx(math.radians(10 / math.sqrt(2)), abs=1e-4)
     assert (
-        gaze["RightEyeYaw"] == gaze["LeftEyeYaw"] and gaze["LeftEyeRoll"] == "0.0000000"
-    )  # an angle: nine bytes
+        gaze["RightEyeYaw"] == gaze["LeftEyeYaw"] and gaze["LeftEyeRoll"] == "0.0"
+    )  # an angle that never moves: the short zero
     assert float(gaze["LeftEyePitch"]) > 0
     # Shapes the face does not drive stay 0.
-    assert all(r["JawOpen"] == "0.000000" and r["EyeLookUpLeft"] == "0.000000" for r in rows)
+    assert all(r["JawOpen"] == "0.0" and r["EyeLookUpLeft"] == "0.0" for r in rows)
 
 
 def test_csv_has_every_face_channel_after_the_head(face_script):

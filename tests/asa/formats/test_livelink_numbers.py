@@ -70,5 +70,5 @@ def test_a_head_take_has_rows_of_one_length_and_the_angles_to_six_decimals(scrip
         radians = np.radians(script.tracks.channels[channel])
         assert columns[name] == [livelink.angle_text(v) for v in radians.tolist()]
         assert np.abs(np.array(columns[name], dtype=float) - radians).max() <= 5e-7
-    assert set(columns["LeftEyeRoll"]) == {"0.0000000"}  # angles that never move too
-    assert set(columns["JawForward"]) == {"0.000000"}  # weights keep their six decimals
+    # What nothing moves is the short zero, angle or weight: a third less text, the same value.
+    assert set(columns["LeftEyeRoll"]) == set(columns["JawForward"]) == {"0.0"}
