@@ -92,6 +92,10 @@ def _digit_tables() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 _PADDED, _LEADING, _TRIMMED = _digit_tables()
+# "w.dd" of 0-999 (w.dd000 as little-endian uint32): a number of one whole digit and six
+# decimals is two gathers, this one of its first three digits and _PADDED of its last four.
+_POINTED = ((_PADDED[:1000] >> np.uint32(8)) & np.uint32(0xFF)) | np.uint32(ord(".") << 8)
+_POINTED |= _PADDED[:1000] & np.uint32(0xFFFF0000)
 
 
 def _bytes_of(words: np.ndarray) -> np.ndarray:
@@ -302,9 +306,14 @@ def _number_block(values: np.ndarray, chars: np.ndarray, layout: _Layout) -> np.
     # int32 arithmetic where it holds the numbers (most columns): about twice as fast.
     small = layout.digits + decimals <= 9
     magnitude = units.astype(np.int32 if small else np.int64)
+    signs, digits = layout.signs, layout.digits
+    if digits == 1 and decimals == 6 and not layout.trim:  # Live Link's weights and angles
+        high = magnitude // 10_000
+        _put(chars, signs, _POINTED.take(high), 4)
+        _put(chars, signs + 4, _PADDED.take(magnitude - high * 10_000), 4)
+        return where
     scale = 10**decimals
     whole = magnitude // scale if decimals else magnitude
-    signs, digits = layout.signs, layout.digits
     if digits == 1:
         if decimals:
             # The digit and the point in one two-byte write.

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from asa.formats import livelink
-from asa.formats._common import num, table_bytes
+from asa.formats._common import fixed_text, num, table_bytes
 
 
 @pytest.fixture
@@ -57,6 +57,21 @@ def test_angles_at_once_are_angle_text_of_each(rng):
         chars = livelink._angle_chars(values)
         lines = bytes(table_bytes([chars, b"\n"], values.size)).decode().split("\n")[:-1]
         assert lines == [livelink.angle_text(v) for v in values.tolist()]
+
+
+def test_numbers_of_one_whole_digit_with_six_decimals_are_num_of_each(rng):
+    # The take's weights and angles: the layout _common formats with two gathers a number.
+    ties = np.round(rng.random(3000), 6) + 5e-7  # next to the rounding of the last decimal
+    for values in [
+        rng.random(5000),  # 0-1 weights: no sign column
+        rng.random(5000) * 10.0 - 0.5,  # signs, and a rounding up to 10 at the top
+        rng.normal(0.0, 0.3, 5000),
+        ties,
+        -ties,
+        np.arange(0, 2000) / 2**11,  # exact binary fractions
+        np.array([0.0, -0.0, 1.0, 9.9999994, -9.9999994, 0.0000005, 0.0000015, -4e-7]),
+    ]:
+        assert fixed_text(values, 6).tolist() == [num(v, 6).encode() for v in values.tolist()]
 
 
 def test_a_head_take_has_rows_of_one_length_and_the_angles_to_six_decimals(script):
