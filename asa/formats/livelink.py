@@ -1,7 +1,7 @@
 """Live Link Face CSV: the take layout Epic's Live Link Face app records (Unreal MetaHuman).
 
-Columns, by name: ``Timecode``, ``BlendshapeCount`` (61; spelled as the app writes it), the
-52 ARKit blend shapes in the
+Columns, by name: ``Timecode``, ``BlendShapeCount`` (61; spelled as the app writes it, a take
+it recorded begins ``Timecode,BlendShapeCount,EyeBlinkLeft``), the 52 ARKit blend shapes in the
 app's order (``EyeBlinkLeft`` ... ``TongueOut``), then ``HeadYaw, HeadPitch, HeadRoll`` and
 ``LeftEyeYaw, LeftEyePitch, LeftEyeRoll, RightEyeYaw, RightEyePitch, RightEyeRoll``.
 Without the face layer we move only the head: the blend shapes and eyes are 0. With it
@@ -135,7 +135,7 @@ EYE_COLUMNS: tuple[str, ...] = (
 #: The full header row.
 HEADER: tuple[str, ...] = (
     "Timecode",
-    "BlendshapeCount",
+    "BlendShapeCount",
     *BLEND_SHAPES,
     *(name for name, _ in HEAD_COLUMNS),
     *EYE_COLUMNS,
@@ -409,7 +409,7 @@ def _clipped(weights: np.ndarray) -> np.ndarray:
 
 def frame_values(channels) -> np.ndarray:
     """The 61 values of every frame, in the app's order (:data:`HEADER` after ``Timecode``
-    and ``BlendshapeCount``), by the same mapping as the CSV rows.
+    and ``BlendShapeCount``), by the same mapping as the CSV rows.
 
     What Live Link Face sends per frame, and what :mod:`asa.serve.livelink` puts in its UDP
     packets: the 52 blend shapes (face shapes from :data:`FACE_SHAPES`, mouth shapes from

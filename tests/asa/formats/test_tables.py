@@ -43,8 +43,9 @@ def _livelink(script, **options) -> list[dict]:
 def test_livelink_columns_by_name(script):
     reader = csv.DictReader(io.StringIO(_text(script, "livelink")))
     header = reader.fieldnames
-    # The app writes "BlendshapeCount" (lower-case s); importers look columns up by name.
-    assert header[:2] == ["Timecode", "BlendshapeCount"]
+    # As the app writes it (capital S; before issue 17 we wrote "Blendshape"): importers look
+    # columns up by name.
+    assert header[:2] == ["Timecode", "BlendShapeCount"]
     assert header[2:54] == list(BLEND_SHAPES)
     assert len(BLEND_SHAPES) == 52 and len(set(BLEND_SHAPES)) == 52
     assert header[54:] == [
@@ -62,7 +63,7 @@ def test_livelink_is_written_at_60_fps_by_default(script):
     assert len(rows) == int(span * 60 + 1e-9) + 1
     source = np.arange(tracks.n_frames) / tracks.fps
     for i, row in enumerate(rows):
-        assert row["BlendshapeCount"] == "61"
+        assert row["BlendShapeCount"] == "61"
         assert re.fullmatch(r"\d\d:\d\d:\d\d:\d\d\.\d\d\d", row["Timecode"])
         for column, channel in (("HeadYaw", "yaw"), ("HeadPitch", "pitch"), ("HeadRoll", "roll")):
             expected = math.radians(np.interp(i / 60, source, tracks.channels[channel]))
