@@ -37,6 +37,7 @@ __all__ = [
     "script_from_parts",
     "spans_fit",
     "speech_from_words",
+    "split_rows",
     "strings_chars",
     "table_blocks",
     "table_bytes",
@@ -448,11 +449,22 @@ def number_columns(
     out: list[np.ndarray] = [np.zeros((0, 0), np.uint8)] * len(columns)
     for members in groups.values():
         chars = number_chars(np.concatenate([arrays[i] for i in members]), decimals, trim=trim)
-        begin = 0
-        for i in members:
-            out[i] = chars[begin : begin + arrays[i].size]
-            begin += arrays[i].size
+        for i, rows in zip(members, split_rows(chars, [arrays[i] for i in members]), strict=True):
+            out[i] = rows
     return out
+
+
+def split_rows(rows: np.ndarray, parts: Sequence[np.ndarray]) -> list[np.ndarray]:
+    """``rows`` made of ``parts`` concatenated, cut back into one view per part.
+
+    The columns of a table are formatted in one pass over their concatenation; this hands
+    each column its own rows (``rows[k]`` belongs to the part holding value ``k``).
+    """
+    pieces, begin = [], 0
+    for part in parts:
+        pieces.append(rows[begin : begin + part.size])
+        begin += part.size
+    return pieces
 
 
 def _put_rows(chars: np.ndarray, rows: np.ndarray, texts: list[bytes]) -> np.ndarray:
@@ -557,11 +569,10 @@ def integer_columns(columns: Sequence[np.ndarray]) -> list[np.ndarray]:
     out: list[np.ndarray] = [np.zeros((0, 0), np.uint8)] * len(columns)
     for members in groups.values():
         parts = [np.asarray(columns[i], dtype=np.int64).reshape(-1) for i in members]
-        chars = integer_chars(np.concatenate(parts))
-        begin = 0
-        for i, part in zip(members, parts, strict=True):
-            out[i] = chars[begin : begin + part.size]
-            begin += part.size
+        for i, rows in zip(
+            members, split_rows(integer_chars(np.concatenate(parts)), parts), strict=True
+        ):
+            out[i] = rows
     return out
 
 

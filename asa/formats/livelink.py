@@ -65,6 +65,7 @@ from asa.formats._common import (
     num,
     number_columns,
     ragged_chars,
+    split_rows,
     table_bytes,
     write_table,
 )
@@ -267,10 +268,7 @@ def _column_texts(columns: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     if angles:
         values = [columns[k] for k in angles]
         chars = _angle_chars(np.concatenate(values))
-        begin = 0
-        for key, column in zip(angles, values, strict=True):
-            texts[key] = chars[begin : begin + column.size]
-            begin += column.size
+        texts.update(zip(angles, split_rows(chars, values), strict=True))
     return texts
 
 
