@@ -3,31 +3,19 @@
 from __future__ import annotations
 
 import io
-from dataclasses import dataclass, field
 
 import numpy as np
 import pytest
 from lxml import etree
 
 from huge.errors import ParameterError
-from huge.gesture_xml import write_timeline
+from huge.gesture_xml import XmlWord, write_timeline
 from huge.gestures import Gesture, Timeline
 
 
 @pytest.fixture
 def rng() -> np.random.Generator:
     return np.random.default_rng(17)
-
-
-@dataclass
-class _Word:
-    text: str
-    start: float
-    end: float
-    anchor: float | None = None
-    char_start: int | None = None
-    char_end: int | None = None
-    features: dict = field(default_factory=dict)
 
 
 def _reference(timeline: Timeline, words, text) -> bytes:
@@ -94,8 +82,8 @@ def test_awkward_strings_are_written_as_lxml_writes_them(value):
         meta={value or "empty": value},
     )
     words = [
-        _Word(value, 0.0, 0.2, char_start=0, char_end=len(value)),
-        _Word("w", 0.2, 0.4, anchor=0.25, features={"pos": value, "given": "no"}),
+        XmlWord(value, 0.0, 0.2, char_start=0, char_end=len(value)),
+        XmlWord("w", 0.2, 0.4, anchor=0.25, features={"pos": value, "given": "no"}),
     ]
     text = f"{value} w"
     assert _written(timeline, words, text) == _reference(timeline, words, text)
@@ -127,7 +115,7 @@ def test_documents_without_some_parts_are_written_as_lxml_writes_them(rng):
 @pytest.mark.parametrize("bad", ["nul\x00", "bell\x07", "esc\x1b"])
 def test_control_characters_are_refused_with_the_same_error(bad):
     timeline = Timeline(gestures=(), duration=1.0)
-    for words, text in [([_Word(bad, 0.0, 0.1)], None), (None, bad)]:
+    for words, text in [([XmlWord(bad, 0.0, 0.1)], None), (None, bad)]:
         with pytest.raises(ParameterError, match="remove control characters"):
             _written(timeline, words, text)
 
@@ -135,7 +123,9 @@ def test_control_characters_are_refused_with_the_same_error(bad):
 def test_many_random_words_match(rng):
     letters = np.array(list("abc &<>\"'é\t\n"))
     words = [
-        _Word("".join(rng.choice(letters, size=int(rng.integers(1, 6)))), float(t), float(t) + 0.1)
+        XmlWord(
+            "".join(rng.choice(letters, size=int(rng.integers(1, 6)))), float(t), float(t) + 0.1
+        )
         for t in np.sort(rng.uniform(0, 10, 50))
     ]
     timeline = Timeline(gestures=(), duration=11.0)
@@ -148,7 +138,7 @@ def test_writing_imports_no_lxml():
 
     code = (
         "import io, sys\n"
-        "from huge.gesture_xml import write_timeline\n"
+        "from huge.gesture_xml import XmlWord, write_timeline\n"
         "from huge.gestures import Gesture, Timeline\n"
         "nod = Gesture('nod', 'up-down', start=0.1, duration=0.5, amplitude=2.0, delta=0.0)\n"
         "write_timeline(Timeline(gestures=(nod,), duration=1.0), io.BytesIO(), text='a b')\n"
