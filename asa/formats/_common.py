@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from operator import itemgetter
 from typing import IO, Any
 
 import numpy as np
@@ -20,6 +21,7 @@ __all__ = [
     "check_options",
     "choice_chars",
     "concat",
+    "distinct_codes",
     "fixed_text",
     "integer_chars",
     "integer_columns",
@@ -604,6 +606,27 @@ def ragged_chars(texts: Sequence[bytes]) -> np.ndarray:
     out = flat[np.maximum(source, 0)]
     out[columns[None, :] >= lengths[:, None]] = 0
     return out
+
+
+def distinct_codes(values: Sequence[str]) -> tuple[list[str], np.ndarray]:
+    """The distinct ``values`` and the index of each value among them (for :func:`choice_chars`).
+
+    Parameters
+    ----------
+    values : sequence of str (any hashable)
+
+    Returns
+    -------
+    (list, ndarray of intp, shape (len(values),))
+        The distinct values in no particular order (a set's: a text chosen by its code is
+        the same text whatever the order), and ``distinct.index(v)`` of every value.
+    """
+    distinct = list(set(values))
+    codes = dict(zip(distinct, range(len(distinct)), strict=True))
+    if len(values) < 2:  # itemgetter of one key gives the item, not a tuple
+        return distinct, np.fromiter(map(codes.__getitem__, values), np.intp, len(values))
+    # One itemgetter call looks every value up in C: a third faster than map() and fromiter.
+    return distinct, np.array(itemgetter(*values)(codes), dtype=np.intp)
 
 
 def choice_chars(texts: Sequence[bytes], codes: np.ndarray) -> np.ndarray:

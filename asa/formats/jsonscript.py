@@ -51,11 +51,11 @@ from typing import IO, Any
 import numpy as np
 
 from asa.errors import FormatError
-from asa.formats._choices import distinct_codes
 from asa.formats._common import (
     Numbers,
     check_options,
     choice_chars,
+    distinct_codes,
     integer_chars,
     merged_meta,
     number_columns,

@@ -134,8 +134,7 @@ def test_estimate_speak_imports_no_more(tmp_path):
 def test_speak_to_json_imports_only_the_json_writer(tmp_path):
     modules = _modules(tmp_path, "speak", "Hello world.", "-o", "x.json")
     assert (tmp_path / "x.json").is_file()
-    shared = {"asa.formats._common", "asa.formats._choices"}  # the writers' helpers
-    writers = {m for m in modules if m.startswith("asa.formats.") and m not in shared}
+    writers = {m for m in modules if m.startswith("asa.formats.") and m != "asa.formats._common"}
     assert writers == {"asa.formats.jsonscript"}
     assert "lxml" not in {name.split(".")[0] for name in modules}
 

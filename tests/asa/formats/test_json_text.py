@@ -28,7 +28,7 @@ def test_strings_and_integers_are_json_of_each_value():
 
 @pytest.mark.parametrize("values", [[], ["a"], ["b", "b"], ["x", "é", "x", "", "🙂", "é"]])
 def test_distinct_codes_give_each_value_back(values):
-    from asa.formats._choices import distinct_codes
+    from asa.formats._common import distinct_codes
 
     distinct, codes = distinct_codes(values)
     assert sorted(distinct) == sorted(set(values))
